@@ -29,6 +29,8 @@ traj_test(traj_cli_tests ${TRAJ_CLI_TESTS} support/run_traj.cpp)
 add_dependencies(traj_cli_tests traj)
 # The CLI tests parse traj's JSON output with an independent parser.
 target_link_libraries(traj_cli_tests PRIVATE nlohmann_json::nlohmann_json)
+# The derivation equivalence test walks the shipped scenarios with the same independent parser.
+target_link_libraries(traj_unit_tests PRIVATE nlohmann_json::nlohmann_json)
 
 # Every shipped scenario runs through the executable (CLI11's examples pattern).
 file(GLOB TRAJ_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.json)

@@ -4,6 +4,7 @@
 // with solve()). Bracket by scanning, then Brent; the maximum-range angle is
 // found first so the low and high arcs are solved separately, even where
 // they merge. Every answer is flown once more and its miss distance reported.
+#include <functional>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -47,10 +48,24 @@ struct AimResult {
   double speed_tried = 0.0;            // m/s, speed mode: the largest speed flown
 };
 
+// The launch as speed, elevation and azimuth (what aim varies).
+struct LaunchPolar {
+  double speed = 0.0, angle = 0.0, azimuth = 0.0;  // m/s, rad, rad
+};
+// The problem's launch; a launch at rest (a rocket) gives the angles of its direction.
+LaunchPolar launch_polar(const Problem& p);
+
+// How each candidate becomes a problem: the scenario with the launch `l` and
+// the target plane at `target_height` (m), or empty when the scenario does
+// not allow that launch. A scenario's family comes from its typed values and
+// the one derivation (io::launch_family), so a rocket's direction, a
+// declared launch case and every derived field follow the candidate.
+using LaunchFamily = std::function<std::optional<Problem>(const LaunchPolar& l, double target_height)>;
+
 // Elevation(s) at the problem's launch speed (and azimuth, unless target.z is given).
-AimResult aim_angle(const Problem& p, const AimTarget& t, const AimOptions& o = {});
+AimResult aim_angle(const Problem& p, const LaunchFamily& family, const AimTarget& t, const AimOptions& o = {});
 // Speed at the problem's elevation (and azimuth, unless target.z is given).
-AimResult aim_speed(const Problem& p, const AimTarget& t, const AimOptions& o = {});
+AimResult aim_speed(const Problem& p, const LaunchFamily& family, const AimTarget& t, const AimOptions& o = {});
 
 struct MaxRange {
   double angle = 0.0;  // rad
@@ -59,13 +74,6 @@ struct MaxRange {
 };
 // The elevation of maximum range at the problem's speed, azimuth and target height.
 // Throws std::domain_error when no elevation reaches the target plane.
-MaxRange max_range(const Problem& p, const AimOptions& o = {});
-
-// The launch as speed, elevation and azimuth (what aim varies).
-struct LaunchPolar {
-  double speed = 0.0, angle = 0.0, azimuth = 0.0;  // m/s, rad, rad
-};
-LaunchPolar launch_polar(const Problem& p);
-void set_launch(Problem& p, const LaunchPolar& l);
+MaxRange max_range(const Problem& p, const LaunchFamily& family, const AimOptions& o = {});
 
 }  // namespace traj

@@ -13,6 +13,7 @@
 #include "common.hpp"
 #include "traj/aim.hpp"
 #include "traj/io/error.hpp"
+#include "traj/io/parameters.hpp"
 #include "traj/io/writers.hpp"
 
 namespace traj::cli {
@@ -93,7 +94,7 @@ int run(const AimCliOptions& o) {
   if (o.max_range) {
     if (!o.target.empty()) throw io::InputError("--max-range and --target: give one");
     try {
-      const MaxRange m = max_range(s.problem, ao);
+      const MaxRange m = max_range(s.problem, io::launch_family(s), ao);
       out += ",\"status\":\"max_range\"";
       num(out, "angle_deg", m.angle * kDeg);
       num(out, "range", len(m.range));
@@ -109,7 +110,8 @@ int run(const AimCliOptions& o) {
   if (o.target.empty()) throw io::InputError("aim: give --target X[,Y[,Z]] or --max-range");
   const AimTarget t = parse_target(o.target, s);
   const bool by_speed = o.solve == "speed";
-  const AimResult r = by_speed ? aim_speed(s.problem, t, ao) : aim_angle(s.problem, t, ao);
+  const LaunchFamily family = io::launch_family(s);
+  const AimResult r = by_speed ? aim_speed(s.problem, family, t, ao) : aim_angle(s.problem, family, t, ao);
 
   fmt::format_to(std::back_inserter(out), ",\"solve\":\"{}\",\"target\":{{\"x\":{}", o.solve, len(t.x));
   num(out, "y", len(t.y));

@@ -18,12 +18,19 @@ constexpr double kPi = std::numbers::pi;  // kPi / 2 is exactly AimOptions::max_
 constexpr double kDeg = kPi / 180.0;
 constexpr int kAzimuthIterations = 40;
 
+// The options and the family every candidate is made from.
+struct Ctx : AimOptions {
+  Ctx(const AimOptions& o, const LaunchFamily& f) : AimOptions(o), make(f) {}
+  const LaunchFamily& make;
+};
+
 // One candidate shot: the flight, or nothing when the target plane is not
 // reached descending (below the apex, out of time, ...).
-// `p` is the caller's working copy; only its launch velocity and target height change.
-std::optional<Summary> fly(Problem& p, const LaunchPolar& l, double target_y, const AimOptions& o) {
-  p.target.height = target_y;
-  set_launch(p, l);
+// `p` is the caller's working copy: it becomes the candidate's problem.
+std::optional<Summary> fly(Problem& p, const LaunchPolar& l, double target_y, const Ctx& o) {
+  std::optional<Problem> q = o.make(l, target_y);
+  if (!q) return std::nullopt;  // a launch the scenario does not allow
+  p = std::move(*q);
   try {
     Summary s = solve(p, SolveOptions{0.0, o.force_numeric}, nullptr);
     if (s.status != Status::impact) return std::nullopt;
@@ -36,7 +43,7 @@ std::optional<Summary> fly(Problem& p, const LaunchPolar& l, double target_y, co
 Vec3 offset(const Problem& p, const Summary& s) { return position(s.impact.x) - p.launch.position; }
 
 // Horizontal distance to the impact, or NaN when the plane is not reached.
-double distance(Problem& p, const LaunchPolar& l, double target_y, const AimOptions& o) {
+double distance(Problem& p, const LaunchPolar& l, double target_y, const Ctx& o) {
   const auto s = fly(p, l, target_y, o);
   if (!s) return kNaN;
   const Vec3 d = offset(p, *s);
@@ -88,7 +95,7 @@ struct Scan {
   std::vector<double> angle, value;  // value: distance - goal, NaN when unreachable
 };
 
-Scan scan_angles(Problem& p, LaunchPolar l, double y, double goal, const AimOptions& o) {
+Scan scan_angles(Problem& p, LaunchPolar l, double y, double goal, const Ctx& o) {
   Scan s;
   const int n = std::max(o.scan_points, 3);
   for (int i = 0; i < n; ++i) {
@@ -100,7 +107,7 @@ Scan scan_angles(Problem& p, LaunchPolar l, double y, double goal, const AimOpti
 }
 
 // Maximum of distance(angle) from a scan (values are distance - goal): refine around the best grid point.
-MaxRange refine_max(Problem& p, LaunchPolar l, double y, double goal, const Scan& s, const AimOptions& o) {
+MaxRange refine_max(Problem& p, LaunchPolar l, double y, double goal, const Scan& s, const Ctx& o) {
   std::size_t best = s.angle.size();
   for (std::size_t i = 0; i < s.angle.size(); ++i)
     if (!std::isnan(s.value[i]) && (best == s.angle.size() || s.value[i] > s.value[best])) best = i;
@@ -125,7 +132,7 @@ MaxRange refine_max(Problem& p, LaunchPolar l, double y, double goal, const Scan
 
 // Root of distance(angle) - goal on [a, b] (a sign change between them).
 double angle_root(Problem& p, LaunchPolar l, double y, double goal, double a, double b, double fa, double fb,
-                  const AimOptions& o) {
+                  const Ctx& o) {
   auto f = [&](double th) {
     l.angle = th;
     const double v = distance(p, l, y, o) - goal;
@@ -136,7 +143,7 @@ double angle_root(Problem& p, LaunchPolar l, double y, double goal, double a, do
 
 // Re-solves the elevation near `theta` (after an azimuth change): expand a bracket until the sign changes.
 std::optional<double> local_angle_root(Problem& p, LaunchPolar l, double y, double goal, double theta,
-                                       const AimOptions& o) {
+                                       const Ctx& o) {
   auto f = [&](double th) {
     l.angle = th;
     return distance(p, l, y, o) - goal;
@@ -157,7 +164,7 @@ std::optional<double> local_angle_root(Problem& p, LaunchPolar l, double y, doub
 
 // With a lateral target, turn the azimuth until the impact lies on the target's bearing.
 void correct_azimuth(Problem& p, const AimTarget& t, const Goal& g, AimSolution& sol, bool solve_speed,
-                     const AimOptions& o) {
+                     const Ctx& o) {
   if (!t.z) return;
   for (int it = 0; it < kAzimuthIterations && sol.miss > 0.1 * o.miss_tol; ++it) {
     const Vec3 d = offset(p, sol.flight);
@@ -197,7 +204,7 @@ void correct_azimuth(Problem& p, const AimTarget& t, const Goal& g, AimSolution&
 }
 
 std::optional<AimSolution> finish(Problem& p, const AimTarget& t, const Goal& g, std::string_view arc,
-                                  const LaunchPolar& l, bool solve_speed, const AimOptions& o) {
+                                  const LaunchPolar& l, bool solve_speed, const Ctx& o) {
   auto fl = fly(p, l, t.y, o);
   if (!fl) return std::nullopt;
   // Built member by member and the flight moved in: aggregate-initialising a copy of the
@@ -217,30 +224,27 @@ std::optional<AimSolution> finish(Problem& p, const AimTarget& t, const Goal& g,
 }  // namespace
 
 LaunchPolar launch_polar(const Problem& p) {
+  // A rocket at rest on the pad points along its launch direction.
   const Vec3& v = p.launch.velocity;
   LaunchPolar l;
   l.speed = v.norm();
-  const double h = std::hypot(v.x(), v.z());
-  l.angle = l.speed > 0.0 ? std::atan2(v.y(), h) : 0.0;
-  l.azimuth = h > 0.0 ? std::atan2(v.z(), v.x()) : 0.0;
+  const Vec3 d = l.speed > 0.0 ? Vec3(v / l.speed) : p.launch.direction;
+  const double h = std::hypot(d.x(), d.z());
+  l.angle = std::atan2(d.y(), h);
+  l.azimuth = h > 0.0 ? std::atan2(d.z(), d.x()) : 0.0;
   return l;
 }
 
-void set_launch(Problem& p, const LaunchPolar& l) {
-  const double ca = std::cos(l.angle), sa = l.angle == 0.0 ? 0.0 : std::sin(l.angle);
-  const double cz = std::cos(l.azimuth), sz = l.azimuth == 0.0 ? 0.0 : std::sin(l.azimuth);
-  p.launch.velocity = l.speed * Vec3(ca * cz, sa, ca * sz);
-  if (std::fabs(l.angle) == kPi / 2) p.launch.velocity = Vec3(0.0, l.angle > 0 ? l.speed : -l.speed, 0.0);  // exact
-}
-
-MaxRange max_range(const Problem& problem, const AimOptions& o) {
+MaxRange max_range(const Problem& problem, const LaunchFamily& family, const AimOptions& opt) {
+  const Ctx o(opt, family);
   Problem p = problem;  // the working copy every candidate flies
   const LaunchPolar l = launch_polar(p);
   const Scan s = scan_angles(p, l, p.target.height, 0.0, o);
   return refine_max(p, l, p.target.height, 0.0, s, o);
 }
 
-AimResult aim_angle(const Problem& problem, const AimTarget& t, const AimOptions& o) {
+AimResult aim_angle(const Problem& problem, const LaunchFamily& family, const AimTarget& t, const AimOptions& opt) {
+  const Ctx o(opt, family);
   Problem p = problem;
   const Goal g = goal_of(t);
   LaunchPolar l = launch_polar(p);
@@ -286,7 +290,8 @@ AimResult aim_angle(const Problem& problem, const AimTarget& t, const AimOptions
   return r;
 }
 
-AimResult aim_speed(const Problem& problem, const AimTarget& t, const AimOptions& o) {
+AimResult aim_speed(const Problem& problem, const LaunchFamily& family, const AimTarget& t, const AimOptions& opt) {
+  const Ctx o(opt, family);
   Problem p = problem;
   const Goal g = goal_of(t);
   LaunchPolar l = launch_polar(p);

@@ -159,18 +159,10 @@ void Reader::fail(std::string_view key, std::string_view what) const {
   throw InputError(fmt::format("{}: {}", path(key), what));
 }
 
-std::string Reader::show(double si, Dim d) const {
-  const std::string_view sym = unit_symbol(d, units_);
-  const double v = from_si(si, d, units_);
+std::string show_quantity(double si, Dim d, UnitSystem u) {
+  const std::string_view sym = unit_symbol(d, u);
+  const double v = from_si(si, d, u);
   return sym.empty() ? fmt::format("{:g}", v) : fmt::format("{:g} {}", v, sym);
-}
-
-void Reader::require_positive(std::string_view key, double si, Dim d) const {
-  if (!(si > 0.0)) fail(key, fmt::format("must be > 0, got {}", show(si, d)));
-}
-
-void Reader::require_non_negative(std::string_view key, double si, Dim d) const {
-  if (!(si >= 0.0)) fail(key, fmt::format("must be >= 0, got {}", show(si, d)));
 }
 
 }  // namespace traj::io::detail

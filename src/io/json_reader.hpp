@@ -45,17 +45,16 @@ class Reader {
   long integer_or(std::string_view key, long fallback) const;
   Reader object(std::string_view key) const;
 
-  // Validation messages in the user's units: "launch.speed: must be >= 0, got -3 m/s".
   [[noreturn]] void fail(std::string_view key, std::string_view what) const;
-  void require_positive(std::string_view key, double si, Dim d) const;
-  void require_non_negative(std::string_view key, double si, Dim d) const;
-  std::string show(double si, Dim d) const;
 
  private:
   const json& j_;
   std::string path_;
   UnitSystem units_;
 };
+
+// An SI value in the unit system, for messages: "3 ft/s", "0.5".
+std::string show_quantity(double si, Dim d, UnitSystem u);
 
 // A value (number or string with unit) at `path`, SI.
 double quantity_value(const json& v, Dim d, UnitSystem u, const std::string& path);

@@ -5,20 +5,13 @@
 #include <fmt/format.h>
 
 #include "traj/io/error.hpp"
+#include "traj/flight_time.hpp"
 #include "traj/solve.hpp"
-#include "traj/vacuum.hpp"
 
 namespace traj::io {
 
 double time_bound(const Scenario& s) {
-  const Problem& p = s.problem;
-  if (closed_form_applies(p) && !s.force_numeric) {
-    try {
-      return VacuumFlight(p).time_of_flight();  // the closed form samples the whole flight, whatever max_time says
-    } catch (const Unreachable&) {
-    }
-  }
-  return p.solver.max_time;
+  return simulated_time_bound(s.problem, closed_form_applies(s.problem) && !s.force_numeric);
 }
 
 void check_row_count(const Scenario& s, double interval, std::string_view origin) {

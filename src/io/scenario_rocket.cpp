@@ -1,42 +1,33 @@
-#include "scenario_rocket.hpp"
-
+// The derivation of the scenario's "rocket" and "mass_rate" objects (README
+// "Rockets and variable mass").
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 
 #include <fmt/format.h>
 
-#include "traj/io/error.hpp"
-#include "traj/io/motor.hpp"
+#include "scenario_derive.hpp"
 
 namespace traj::io::detail {
 
 namespace {
 
-bool body_has_mass(const Reader& root) {
-  if (!root.has("body")) return false;
-  const Reader b = root.object("body");
-  return b.has("mass") || b.has("weight");
-}
+bool body_has_mass(const ScenarioValues& v) { return v.body.mass.has_value() || v.body.weight.has_value(); }
 
-std::string resolve_path(const SourceInfo& src, const std::string& rel) {
-  const std::filesystem::path p(rel);
-  if (p.is_absolute() || src.base_dir.empty()) return rel;
-  return (std::filesystem::path(src.base_dir) / p).string();
-}
-
-RocketDef motor_rocket(const Reader& r, Problem& p, const SourceInfo& src, const Reader& root) {
-  for (const char* k : {"initial_mass", "propellant_mass", "burn_rate", "exhaust_velocity", "isp", "burn_time"})
-    if (r.has(k)) r.fail(k, "not used with motor (the motor file gives the thrust and the masses)");
-  if (!body_has_mass(root)) {
-    root.fail("body.mass", "required with rocket.motor: the dry airframe mass (the motor's loaded mass is added)");
+RocketDef motor_rocket(const Checker& c, const ScenarioValues& v, Problem& p) {
+  const RocketValues& r = v.rocket;
+  const std::pair<const char*, const OptD*> unused[] = {
+      {"initial_mass", &r.initial_mass},         {"propellant_mass", &r.propellant_mass}, {"burn_rate", &r.burn_rate},
+      {"exhaust_velocity", &r.exhaust_velocity}, {"isp", &r.isp},                          {"burn_time", &r.burn_time}};
+  for (const auto& [key, value] : unused) {
+    if (*value) {
+      c.fail(fmt::format("rocket.{}", key), "not used with motor (the motor file gives the thrust and the masses)");
+    }
   }
-  MotorFile m;
-  try {
-    m = load_motor(resolve_path(src, r.string("motor")));
-  } catch (const IoError& e) {
-    r.fail("motor", e.what());
+  if (!body_has_mass(v)) {
+    c.fail("body.mass", "required with rocket.motor: the dry airframe mass (the motor's loaded mass is added)");
   }
+  if (!r.motor) c.fail("rocket.motor", r.motor_error);
+  const MotorFile& m = *r.motor;
   RocketDef def;
   def.motor = m.curve;
   def.propellant_mass = m.propellant_mass;
@@ -45,58 +36,61 @@ RocketDef motor_rocket(const Reader& r, Problem& p, const SourceInfo& src, const
   return def;
 }
 
-RocketDef constant_burn(const Reader& r, Problem& p, const Reader& root) {
+RocketDef constant_burn(const Checker& c, const ScenarioValues& v, Problem& p) {
+  const RocketValues& r = v.rocket;
   ConstantBurn cb;
-  if (!r.has("burn_rate")) r.fail("burn_rate", "required (or give motor: a thrust curve file)");
-  cb.burn_rate = r.quantity("burn_rate", Dim::mass_rate);
-  r.require_positive("burn_rate", cb.burn_rate, Dim::mass_rate);
-  if (r.has("exhaust_velocity") == r.has("isp")) r.fail("exhaust_velocity", "give exactly one of exhaust_velocity, isp");
-  if (r.has("isp")) {
-    const double isp = r.quantity("isp", Dim::time);
-    r.require_positive("isp", isp, Dim::time);
-    cb.exhaust_velocity = isp * kStandardGravity;
+  if (!r.burn_rate) c.fail("rocket.burn_rate", "required (or give motor: a thrust curve file)");
+  cb.burn_rate = *r.burn_rate;
+  c.positive("rocket.burn_rate", cb.burn_rate, Dim::mass_rate);
+  if (r.exhaust_velocity.has_value() == r.isp.has_value()) {
+    c.fail("rocket.exhaust_velocity", "give exactly one of exhaust_velocity, isp");
+  }
+  if (r.isp) {
+    c.positive("rocket.isp", *r.isp, Dim::time);
+    cb.exhaust_velocity = *r.isp * kStandardGravity;
   } else {
-    cb.exhaust_velocity = r.quantity("exhaust_velocity", Dim::speed);
-    r.require_positive("exhaust_velocity", cb.exhaust_velocity, Dim::speed);
+    cb.exhaust_velocity = *r.exhaust_velocity;
+    c.positive("rocket.exhaust_velocity", cb.exhaust_velocity, Dim::speed);
   }
-  if (!std::isfinite(cb.thrust())) r.fail("burn_rate", "burn_rate * exhaust_velocity (the thrust) is not finite");
-  const std::optional<double> m0_given = r.opt_quantity("initial_mass", Dim::mass);
-  const std::optional<double> prop_given = r.opt_quantity("propellant_mass", Dim::mass);
-  const std::optional<double> tb_given = r.opt_quantity("burn_time", Dim::time);
+  if (!std::isfinite(cb.thrust())) c.fail("rocket.burn_rate", "burn_rate * exhaust_velocity (the thrust) is not finite");
+  const OptD& m0_given = r.initial_mass;
+  const OptD& prop_given = r.propellant_mass;
+  const OptD& tb_given = r.burn_time;
   if (m0_given) {
-    if (body_has_mass(root)) {
-      r.fail("initial_mass", "give rocket.initial_mass, or body.mass (dry) with rocket.propellant_mass, not both");
+    if (body_has_mass(v)) {
+      c.fail("rocket.initial_mass", "give rocket.initial_mass, or body.mass (dry) with rocket.propellant_mass, not both");
     }
-    r.require_positive("initial_mass", *m0_given, Dim::mass);
-  } else if (!body_has_mass(root)) {
-    r.fail("initial_mass", "required (or give body.mass, the dry mass, and rocket.propellant_mass)");
+    c.positive("rocket.initial_mass", *m0_given, Dim::mass);
+  } else if (!body_has_mass(v)) {
+    c.fail("rocket.initial_mass", "required (or give body.mass, the dry mass, and rocket.propellant_mass)");
   } else if (!prop_given) {
-    r.fail("propellant_mass", "required with body.mass (the dry mass), or give rocket.initial_mass and burn_time");
+    c.fail("rocket.propellant_mass", "required with body.mass (the dry mass), or give rocket.initial_mass and burn_time");
   }
-  if (prop_given) r.require_positive("propellant_mass", *prop_given, Dim::mass);
-  if (tb_given) r.require_positive("burn_time", *tb_given, Dim::time);
+  if (prop_given) c.positive("rocket.propellant_mass", *prop_given, Dim::mass);
+  if (tb_given) c.positive("rocket.burn_time", *tb_given, Dim::time);
   const double m0 = m0_given ? *m0_given : p.body.mass + *prop_given;
   if (m0_given && prop_given && !(*prop_given < m0)) {
-    r.fail("propellant_mass", fmt::format("must be less than initial_mass {}, got {}", r.show(m0, Dim::mass),
-                                          r.show(*prop_given, Dim::mass)));
+    c.fail("rocket.propellant_mass", fmt::format("must be less than initial_mass {}, got {}", c.show(m0, Dim::mass),
+                                                 c.show(*prop_given, Dim::mass)));
   }
   double burned = 0.0;
   if (tb_given) {
     cb.burn_time = *tb_given;
     burned = cb.burn_rate * cb.burn_time;
     if (prop_given && burned > *prop_given * (1.0 + 1e-12)) {
-      r.fail("burn_time", fmt::format("burns {} at burn_rate {}, more than propellant_mass {}", r.show(burned, Dim::mass),
-                                      r.show(cb.burn_rate, Dim::mass_rate), r.show(*prop_given, Dim::mass)));
+      c.fail("rocket.burn_time",
+             fmt::format("burns {} at burn_rate {}, more than propellant_mass {}", c.show(burned, Dim::mass),
+                         c.show(cb.burn_rate, Dim::mass_rate), c.show(*prop_given, Dim::mass)));
     }
     if (!(burned < m0)) {
-      r.fail("burn_time", fmt::format("burns {}, not less than the initial mass {}", r.show(burned, Dim::mass),
-                                      r.show(m0, Dim::mass)));
+      c.fail("rocket.burn_time", fmt::format("burns {}, not less than the initial mass {}", c.show(burned, Dim::mass),
+                                             c.show(m0, Dim::mass)));
     }
   } else if (prop_given) {
     burned = *prop_given;
     cb.burn_time = burned / cb.burn_rate;
   } else {
-    r.fail("burn_time", "required with initial_mass (or give propellant_mass)");
+    c.fail("rocket.burn_time", "required with initial_mass (or give propellant_mass)");
   }
   RocketDef def;
   def.motor = cb;
@@ -107,77 +101,59 @@ RocketDef constant_burn(const Reader& r, Problem& p, const Reader& root) {
 
 }  // namespace
 
-bool rocket_gives_mass(const Reader& root) {
-  if (!root.has("rocket") || !root.at("rocket").is_object()) return false;
-  return root.object("rocket").has("initial_mass");
-}
-
-void read_rocket(const Reader& root, Problem& p, const SourceInfo& src) {
-  if (!root.has("rocket")) return;
-  const Reader r = root.object("rocket");
-  r.allow({"motor", "initial_mass", "propellant_mass", "burn_rate", "exhaust_velocity", "isp", "burn_time",
-           "rail_length", "wait_for_liftoff"});
-  if (root.has("mass_rate")) root.fail("mass_rate", "not used with rocket (a rocket's mass change is its burn)");
-  RocketDef def = r.has("motor") ? motor_rocket(r, p, src, root) : constant_burn(r, p, root);
-  def.rail_length = r.quantity_or("rail_length", Dim::length, 0.0);
-  r.require_non_negative("rail_length", def.rail_length, Dim::length);
-  def.wait_for_liftoff = r.boolean_or("wait_for_liftoff", true);
+void derive_rocket(const Checker& c, const ScenarioValues& v, Problem& p) {
+  if (!v.rocket.present) return;
+  if (v.mass_rate.present) c.fail("mass_rate", "not used with rocket (a rocket's mass change is its burn)");
+  RocketDef def = !v.rocket.motor_path.empty() ? motor_rocket(c, v, p) : constant_burn(c, v, p);
+  def.rail_length = v.rocket.rail_length.value_or(0.0);
+  c.non_negative("rocket.rail_length", def.rail_length, Dim::length);
+  def.wait_for_liftoff = v.rocket.wait_for_liftoff.value_or(true);
   if (p.launch.position.y() <= p.target.height && !(p.launch.direction.y() > 0.0)) {
-    root.fail("launch.angle", "a rocket launched from the impact plane must point upwards (angle > 0)");
+    c.fail("launch.angle", "a rocket launched from the impact plane must point upwards (angle > 0)");
   }
   p.rocket = std::move(def);
 }
 
-void read_mass_rate(const Reader& root, Problem& p) {
-  if (!root.has("mass_rate")) return;
-  const Reader r = root.object("mass_rate");
-  r.allow({"rate", "min_mass", "max_mass", "duration"});
-  if (!body_has_mass(root)) root.fail("body.mass", "required with mass_rate (the mass at launch)");
+void derive_mass_rate(const Checker& c, const ScenarioValues& v, Problem& p) {
+  const MassRateValues& r = v.mass_rate;
+  if (!r.present) return;
+  if (!body_has_mass(v)) c.fail("body.mass", "required with mass_rate (the mass at launch)");
   MassRateDef def;
-  def.rate = r.quantity("rate", Dim::mass_rate);
-  if (def.rate == 0.0) r.fail("rate", "must not be 0 (> 0 gathers mass, < 0 sheds it)");
+  def.rate = c.required("mass_rate.rate", r.rate);
+  if (def.rate == 0.0) c.fail("mass_rate.rate", "must not be 0 (> 0 gathers mass, < 0 sheds it)");
   const double m0 = p.body.mass;
   def.duration = kNever;
-  if (r.has("duration")) {
-    def.duration = r.quantity("duration", Dim::time);
-    r.require_positive("duration", def.duration, Dim::time);
+  if (r.duration) {
+    def.duration = *r.duration;
+    c.positive("mass_rate.duration", def.duration, Dim::time);
   }
   if (def.rate < 0.0) {
-    if (r.has("max_mass")) r.fail("max_mass", "only with rate > 0 (use min_mass when shedding)");
-    if (r.has("min_mass")) {
-      const double lo = r.quantity("min_mass", Dim::mass);
+    if (r.max_mass) c.fail("mass_rate.max_mass", "only with rate > 0 (use min_mass when shedding)");
+    if (r.min_mass) {
+      const double lo = *r.min_mass;
       if (!(lo > 0.0 && lo < m0)) {
-        r.fail("min_mass", fmt::format("must be > 0 and < body.mass {}, got {}", r.show(m0, Dim::mass), r.show(lo, Dim::mass)));
+        c.fail("mass_rate.min_mass",
+               fmt::format("must be > 0 and < body.mass {}, got {}", c.show(m0, Dim::mass), c.show(lo, Dim::mass)));
       }
       def.duration = std::min(def.duration, (lo - m0) / def.rate);
-    } else if (!r.has("duration")) {
-      r.fail("min_mass", "required when rate < 0 (the mass must stay > 0), or give duration");
+    } else if (!r.duration) {
+      c.fail("mass_rate.min_mass", "required when rate < 0 (the mass must stay > 0), or give duration");
     }
     if (!(m0 + def.rate * def.duration > 0.0)) {
-      r.fail("duration", fmt::format("sheds {}, all of body.mass {}", r.show(-def.rate * def.duration, Dim::mass),
-                                     r.show(m0, Dim::mass)));
+      c.fail("mass_rate.duration", fmt::format("sheds {}, all of body.mass {}", c.show(-def.rate * def.duration, Dim::mass),
+                                               c.show(m0, Dim::mass)));
     }
   } else {
-    if (r.has("min_mass")) r.fail("min_mass", "only with rate < 0 (use max_mass when gathering)");
-    if (r.has("max_mass")) {
-      const double hi = r.quantity("max_mass", Dim::mass);
-      if (!(hi > m0)) r.fail("max_mass", fmt::format("must be > body.mass {}, got {}", r.show(m0, Dim::mass), r.show(hi, Dim::mass)));
+    if (r.min_mass) c.fail("mass_rate.min_mass", "only with rate < 0 (use max_mass when gathering)");
+    if (r.max_mass) {
+      const double hi = *r.max_mass;
+      if (!(hi > m0)) {
+        c.fail("mass_rate.max_mass", fmt::format("must be > body.mass {}, got {}", c.show(m0, Dim::mass), c.show(hi, Dim::mass)));
+      }
       def.duration = std::min(def.duration, (hi - m0) / def.rate);
     }
   }
   p.mass_rate = def;
-}
-
-double rocket_time_estimate(const Problem& p) {
-  const RocketDef& r = *p.rocket;
-  const double tb = burn_time(r.motor);
-  const double m0 = p.body.mass, m1 = m0 - r.propellant_mass;
-  const double u_eff = total_impulse(r.motor) / r.propellant_mass;
-  const double vb = std::max(u_eff * std::log(m0 / m1) - p.gravity * tb, 0.0);
-  const double hb = 0.5 * vb * tb;
-  const double coast_up = vb / p.gravity;
-  const double fall = std::sqrt(2.0 * (hb + 0.5 * vb * coast_up) / p.gravity);
-  return tb + coast_up + fall;
 }
 
 }  // namespace traj::io::detail

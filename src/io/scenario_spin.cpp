@@ -1,15 +1,16 @@
-#include "scenario_spin.hpp"
-
+// The derivation of the scenario's "spin" object (Magnus lift).
 #include <cmath>
 #include <string>
 
 #include <fmt/format.h>
 
+#include "scenario_derive.hpp"
+
 namespace traj::io::detail {
 
 namespace {
 
-LiftModel parse_model(const Reader& s, const std::string& name) {
+LiftModel parse_model(const Checker& c, const std::string& name) {
   if (name == "kutta_sphere") return KuttaSphereLift{};
   if (name == "kutta_cylinder") return KuttaCylinderLift{};
   if (name == "cl") return ConstantCl{};
@@ -17,59 +18,57 @@ LiftModel parse_model(const Reader& s, const std::string& name) {
   if (name == "sawicki") return SawickiLift{};
   if (name == "ferguson") return FergusonLift{};
   const std::string hint = closest(name, {"kutta_sphere", "kutta_cylinder", "cl", "nathan", "sawicki", "ferguson"});
-  s.fail("model", hint.empty()
-                      ? fmt::format("unknown model \"{}\" (expected kutta_sphere, kutta_cylinder, cl, nathan, "
-                                    "sawicki or ferguson)",
-                                    name)
-                      : fmt::format("unknown model \"{}\" (did you mean \"{}\"?)", name, hint));
+  c.fail("spin.model", hint.empty()
+                           ? fmt::format("unknown model \"{}\" (expected kutta_sphere, kutta_cylinder, cl, nathan, "
+                                         "sawicki or ferguson)",
+                                         name)
+                           : fmt::format("unknown model \"{}\" (did you mean \"{}\"?)", name, hint));
 }
 
 }  // namespace
 
-void read_spin(const Reader& root, Problem& p) {
-  if (!root.has("spin")) return;
-  const Reader s = root.object("spin");
-  s.allow({"rate", "axis", "model", "cl", "decay_time", "use_model_cd"});
+void derive_spin(const Checker& c, const SpinValues& s, Problem& p) {
+  if (!s.present) return;
   SpinDef def;
-  def.rate = s.quantity("rate", Dim::angular_rate);  // signed: negative is topspin about +z
+  def.rate = c.required("spin.rate", s.rate);  // signed: negative is topspin about +z
 
-  if (s.has("axis")) {
-    const Vec3 a = s.vec3("axis", Dim::none);
-    const double n = a.norm();
-    if (!(n > 0.0) || !std::isfinite(n)) s.fail("axis", "must be a non-zero, finite vector");
-    def.axis = a / n;
+  if (s.axis) {
+    const double n = s.axis->norm();
+    if (!(n > 0.0) || !std::isfinite(n)) c.fail("spin.axis", "must be a non-zero, finite vector");
+    def.axis = *s.axis / n;
   }
 
-  const std::string name = s.opt_string("model").value_or("kutta_sphere");
-  def.model = parse_model(s, name);
-  if (auto* c = std::get_if<ConstantCl>(&def.model)) {
-    if (!s.has("cl")) s.fail("cl", "required with model \"cl\" (the constant lift coefficient)");
-    c->cl = s.quantity("cl", Dim::none);
-    s.require_positive("cl", c->cl, Dim::none);
-  } else if (s.has("cl")) {
-    s.fail("cl", fmt::format("only used with model \"cl\" (model is \"{}\")", name));
+  const std::string name = s.model.value_or("kutta_sphere");
+  def.model = parse_model(c, name);
+  if (auto* cl = std::get_if<ConstantCl>(&def.model)) {
+    if (!s.cl) c.fail("spin.cl", "required with model \"cl\" (the constant lift coefficient)");
+    cl->cl = *s.cl;
+    c.positive("spin.cl", cl->cl, Dim::none);
+  } else if (s.cl) {
+    c.fail("spin.cl", fmt::format("only used with model \"cl\" (model is \"{}\")", name));
   }
 
-  if (s.has("decay_time")) {
-    def.decay_time = s.quantity("decay_time", Dim::time);
-    s.require_positive("decay_time", def.decay_time, Dim::time);
+  if (s.decay_time) {
+    c.positive("spin.decay_time", *s.decay_time, Dim::time);
+    def.decay_time = *s.decay_time;
   }
 
-  if (s.has("use_model_cd") && !lift_model_has_cd(def.model)) {
-    s.fail("use_model_cd", fmt::format("only used with a model that has a C_D fit (nathan, ferguson), not \"{}\"", name));
+  if (s.use_model_cd && !lift_model_has_cd(def.model)) {
+    c.fail("spin.use_model_cd",
+           fmt::format("only used with a model that has a C_D fit (nathan, ferguson), not \"{}\"", name));
   }
-  def.use_model_cd = s.boolean_or("use_model_cd", true);
+  def.use_model_cd = s.use_model_cd.value_or(true);
   if (lift_model_has_cd(def.model) && def.use_model_cd && p.drag && std::holds_alternative<LinearDrag>(p.drag->model)) {
-    s.fail("model", fmt::format("\"{}\" sets C_D, which needs quadratic drag (drag.cd or drag.cd_table), not "
-                                "drag.linear; or set spin.use_model_cd to false",
-                                name));
+    c.fail("spin.model", fmt::format("\"{}\" sets C_D, which needs quadratic drag (drag.cd or drag.cd_table), not "
+                                     "drag.linear; or set spin.use_model_cd to false",
+                                     name));
   }
 
   if (p.body.diameter == 0.0) {
-    root.fail("body.diameter", fmt::format("required by spin.model \"{}\" (or give body.radius or body.area)", name));
+    c.fail("body.diameter", fmt::format("required by spin.model \"{}\" (or give body.radius or body.area)", name));
   }
   if (std::holds_alternative<KuttaCylinderLift>(def.model) && p.body.length == 0.0) {
-    root.fail("body.length", "required by spin.model \"kutta_cylinder\" (the cylinder's length)");
+    c.fail("body.length", "required by spin.model \"kutta_cylinder\" (the cylinder's length)");
   }
   p.spin = def;
 }

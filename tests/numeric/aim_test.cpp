@@ -3,8 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "traj/aim.hpp"
+#include "traj/io/parameters.hpp"
+#include "traj/io/scenario.hpp"
 #include "traj/solve.hpp"
 
 namespace traj {
@@ -16,21 +20,30 @@ constexpr double kMissTol = 1e-6;        // m, the solver's default hit toleranc
 constexpr double kAngleTol = 1e-7;       // rad, against the closed form
 constexpr double kMaxAngleTol = 1e-6;    // rad, maximum-range angle (flat top)
 
-Problem vacuum(double speed, double angle_deg = 30.0) {
-  Problem p;
-  p.gravity = kG;
-  set_launch(p, LaunchPolar{speed, angle_deg * kDeg, 0.0});
-  return p;
+io::Scenario scenario(const std::string& text) { return io::parse_scenarios(text, io::SourceInfo{"test", ""}, {})[0]; }
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
 }
 
-Problem golf() {
-  Problem p = vacuum(70.0, 12.0);
-  p.body.mass = 0.0459;
-  p.body.diameter = 0.0427;
-  p.body.area = 3.14159265358979323846 * 0.0427 * 0.0427 / 4;
-  p.drag = DragDef{QuadraticDrag{ConstantCd{0.25}}};
-  return p;
+io::Scenario vacuum(double speed, double angle_deg = 30.0, double height = 0.0) {
+  return scenario("{\"gravity\":" + num(kG) + ",\"launch\":{\"speed\":" + num(speed) + ",\"angle\":" + num(angle_deg) +
+                  ",\"height\":" + num(height) + "}}");
 }
+
+// A golf ball at 70 m/s and 12 deg, C_D 0.25; `wind` is a JSON value or "".
+io::Scenario golf(const std::string& wind = "") {
+  return scenario("{\"gravity\":9.8,\"launch\":{\"speed\":70,\"angle\":12},"
+                  "\"body\":{\"mass\":0.0459,\"diameter\":0.0427},\"drag\":{\"cd\":0.25}" +
+                  (wind.empty() ? std::string() : ",\"wind\":" + wind) + "}");
+}
+
+// The solver as traj aim calls it: each candidate derived from the scenario's values.
+AimResult aim_angle(const io::Scenario& s, const AimTarget& t) { return traj::aim_angle(s.problem, io::launch_family(s), t); }
+AimResult aim_speed(const io::Scenario& s, const AimTarget& t) { return traj::aim_speed(s.problem, io::launch_family(s), t); }
+MaxRange max_range(const io::Scenario& s) { return traj::max_range(s.problem, io::launch_family(s)); }
 
 // tan(theta) = (v^2 -+ sqrt(v^4 - g (g x^2 + 2 y v^2))) / (g x)
 double closed_angle(double v, double x, double y, bool high) {
@@ -39,9 +52,11 @@ double closed_angle(double v, double x, double y, bool high) {
 }
 
 // Flies the answer again, independently of the solver's own check.
-double fly_miss(Problem p, const AimSolution& s, const AimTarget& t) {
-  p.target.height = t.y;
-  set_launch(p, LaunchPolar{s.speed, s.angle, s.azimuth});
+double fly_miss(const io::Scenario& sc, const AimSolution& s, const AimTarget& t) {
+  const std::optional<Problem> q = io::launch_family(sc)(LaunchPolar{s.speed, s.angle, s.azimuth}, t.y);
+  EXPECT_TRUE(q.has_value());
+  if (!q) return 1e300;
+  const Problem& p = *q;
   const Summary sum = solve(p, SolveOptions{}, nullptr);
   EXPECT_EQ(sum.status, Status::impact);
   const Vec3 d = position(sum.impact.x) - p.launch.position;
@@ -50,7 +65,7 @@ double fly_miss(Problem p, const AimSolution& s, const AimTarget& t) {
 }
 
 TEST(AimTest, VacuumLowAndHighArcMatchClosedForm) {
-  const Problem p = vacuum(50.0);
+  const io::Scenario p = vacuum(50.0);
   const AimTarget t{200.0, 0.0, std::nullopt};
   const AimResult r = aim_angle(p, t);
   ASSERT_TRUE(r.reachable);
@@ -67,7 +82,7 @@ TEST(AimTest, VacuumLowAndHighArcMatchClosedForm) {
 }
 
 TEST(AimTest, TargetAboveLaunchPoint) {
-  const Problem p = vacuum(50.0);
+  const io::Scenario p = vacuum(50.0);
   const AimTarget t{150.0, 20.0, std::nullopt};
   const AimResult r = aim_angle(p, t);
   ASSERT_EQ(r.solutions.size(), 2u);
@@ -77,8 +92,7 @@ TEST(AimTest, TargetAboveLaunchPoint) {
 }
 
 TEST(AimTest, TargetBelowLaunchPointFromACliff) {
-  Problem p = vacuum(30.0);
-  p.launch.position.y() = 50.0;
+  const io::Scenario p = vacuum(30.0, 30.0, 50.0);
   const AimTarget t{60.0, 0.0, std::nullopt};
   const AimResult r = aim_angle(p, t);
   ASSERT_EQ(r.solutions.size(), 2u);
@@ -88,7 +102,7 @@ TEST(AimTest, TargetBelowLaunchPointFromACliff) {
 }
 
 TEST(AimTest, ShortTargetHasANearVerticalHighArc) {
-  const Problem p = vacuum(50.0);
+  const io::Scenario p = vacuum(50.0);
   const AimTarget t{2.0, 0.0, std::nullopt};  // closer than the range at 89.5 deg (4.45 m)
   const AimResult r = aim_angle(p, t);
   ASSERT_EQ(r.solutions.size(), 2u);
@@ -98,7 +112,7 @@ TEST(AimTest, ShortTargetHasANearVerticalHighArc) {
 }
 
 TEST(AimTest, UnreachableReportsMaximumRange) {
-  const Problem p = vacuum(50.0);
+  const io::Scenario p = vacuum(50.0);
   const AimResult r = aim_angle(p, AimTarget{300.0, 0.0, std::nullopt});
   EXPECT_FALSE(r.reachable);
   EXPECT_TRUE(r.solutions.empty());
@@ -112,7 +126,7 @@ TEST(AimTest, TargetAboveEveryApexIsUnreachable) {
 }
 
 TEST(AimTest, NearMaximumRangeBothArcsHit) {
-  const Problem p = vacuum(50.0);
+  const io::Scenario p = vacuum(50.0);
   const double R = 50.0 * 50.0 / kG;
   const AimTarget t{R * (1.0 - 1e-6), 0.0, std::nullopt};
   const AimResult r = aim_angle(p, t);
@@ -140,7 +154,7 @@ TEST(AimTest, MaxRangeIs45DegInVacuumAndLessWithDrag) {
 }
 
 TEST(AimTest, WithDragBothArcsLandOnTarget) {
-  const Problem p = golf();
+  const io::Scenario p = golf();
   const AimTarget t{120.0, 0.0, std::nullopt};
   const AimResult r = aim_angle(p, t);
   ASSERT_EQ(r.solutions.size(), 2u);
@@ -153,8 +167,7 @@ TEST(AimTest, WithDragBothArcsLandOnTarget) {
 }
 
 TEST(AimTest, CrosswindIsCorrectedByAzimuth) {
-  Problem p = golf();
-  p.wind.velocity = Vec3(-3.0, 0.0, 5.0);  // head- and crosswind, m/s
+  const io::Scenario p = golf("[-3, 0, 5]");  // head- and crosswind, m/s
   const AimTarget t{100.0, 0.0, 0.0};      // straight downrange: the azimuth must lean into the wind
   const AimResult r = aim_angle(p, t);
   ASSERT_EQ(r.solutions.size(), 2u);
@@ -166,7 +179,7 @@ TEST(AimTest, CrosswindIsCorrectedByAzimuth) {
 }
 
 TEST(AimTest, SpeedForTheScenarioAngle) {
-  const Problem p = vacuum(10.0, 30.0);
+  const io::Scenario p = vacuum(10.0, 30.0);
   const AimTarget t{150.0, 10.0, std::nullopt};
   const AimResult r = aim_speed(p, t);
   ASSERT_EQ(r.solutions.size(), 1u);
@@ -179,7 +192,7 @@ TEST(AimTest, SpeedForTheScenarioAngle) {
 }
 
 TEST(AimTest, SpeedWithDrag) {
-  const Problem p = golf();
+  const io::Scenario p = golf();
   const AimTarget t{100.0, 0.0, std::nullopt};
   const AimResult r = aim_speed(p, t);
   ASSERT_EQ(r.solutions.size(), 1u);

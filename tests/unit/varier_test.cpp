@@ -49,15 +49,17 @@ TEST(VarierTest, EnglishUnitsAreConverted) {
   EXPECT_EQ(s.launch_case, LaunchCase::target_lower);
 }
 
-TEST(VarierTest, OtherPathsAndConflictsReparse) {
+TEST(VarierTest, DerivedFieldsFollowAVariedValue) {
   const std::string weight = R"({"body":{"weight":1,"diameter":0.1},"drag":{"cd":0.3},"launch":{"speed":10}})";
-  const Varier v(weight, SourceInfo{"x.json", ""}, {}, {"gravity", "atmosphere.density"});
-  EXPECT_FALSE(v.direct(0));  // mass = weight / g: gravity needs the parser
-  EXPECT_FALSE(v.direct(1));
+  const Varier v(weight, SourceInfo{"x.json", ""}, {}, {"gravity", "atmosphere.density", "solver.max_steps"});
+  EXPECT_TRUE(v.direct(0));   // mass = weight / g is derived again from the varied gravity
+  EXPECT_TRUE(v.direct(1));
+  EXPECT_FALSE(v.direct(2));  // a whole number: --set's route
   Scenario s;
-  v.apply({5.0, 1.0}, s);
+  v.apply({5.0, 1.0, 1000.0}, s);
   EXPECT_DOUBLE_EQ(s.problem.body.mass, 1.0 / 5.0);
   EXPECT_DOUBLE_EQ(s.problem.atmosphere.constant.density, 1.0);
+  EXPECT_EQ(s.problem.solver.max_steps, 1000);
 }
 
 TEST(VarierTest, InvalidValueGivesTheParserMessage) {

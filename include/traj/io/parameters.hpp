@@ -1,15 +1,17 @@
 #pragma once
-// Scenario values that sweeps and Monte Carlo runs vary, by dotted path
-// ("launch.angle", "wind.2"). The scenario is parsed once; the common paths
-// are set directly on the SI Problem through a small setter table (values in
-// the scenario's unit system), so a million points need no JSON. Any other
-// path, or a value the setter cannot take as is (out of range, conflicts
-// with the file), re-parses the scenario with the value as a --set override,
-// which also gives the usual error message.
+// Scenario values that sweeps, Monte Carlo runs and plot --vary vary, by
+// dotted path ("launch.angle", "wind.2"). The scenario is parsed once; each
+// point sets its values (bare numbers in the scenario's unit system) on the
+// scenario's typed values and derives the Problem again, through the same
+// derivation the parser uses, so a varied point is exactly `--set
+// path=value`. A path that is not a plain number in the scenario (a string,
+// a flag, a key --set would create inside an array) goes through --set's
+// own route: the value as an override on the JSON document, parsed again.
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "traj/aim.hpp"
 #include "traj/io/scenario.hpp"
 
 namespace traj::io {
@@ -36,5 +38,11 @@ class Varier {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// aim's candidates: the scenario's values with the launch given as speed,
+// elevation and azimuth and the target plane moved, derived again. Empty for
+// a launch the scenario does not allow. A declared launch case is dropped
+// (the candidate's heights decide it).
+LaunchFamily launch_family(const Scenario& s);
 
 }  // namespace traj::io

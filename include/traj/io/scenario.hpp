@@ -2,6 +2,7 @@
 // Scenario format v1 (JSON): parsing, --set overrides, validation, and the
 // conversion to the core's SI Problem. See README "Scenario format".
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -13,6 +14,10 @@
 
 namespace traj::io {
 
+namespace detail {
+struct ScenarioValues;
+}
+
 struct Scenario {
   std::string name;
   UnitSystem units = UnitSystem::si;
@@ -22,6 +27,9 @@ struct Scenario {
   bool force_numeric = false;   // solver.numeric: integrate even in vacuum
   std::string source;           // file name, "-" for stdin, or "--set"
   std::size_t index = 0;        // position in its file's batch
+  // What the user wrote (typed, SI), from which `problem` was derived; what
+  // varies a scenario changes these and derives again (traj/io/parameters.hpp).
+  std::shared_ptr<const detail::ScenarioValues> values;
 };
 
 // "--set key.path=value": value is JSON when it parses as JSON, else a string.

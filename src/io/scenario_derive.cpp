@@ -1,0 +1,292 @@
+// The derivation: a scenario's typed values to its SI Problem. The one place
+// where defaults are chosen, derived fields computed (launch velocity from
+// speed/angle/azimuth, masses from body + propellant + motor, areas from
+// diameters) and values checked against each other. Pure: no JSON, no files
+// (tables and motors were loaded by the parser and are shared), so a sweep
+// point costs one call.
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "scenario_derive.hpp"
+#include "scenario_values.hpp"
+#include "traj/io/error.hpp"
+#include "traj/solve.hpp"
+#include "traj/vacuum.hpp"
+
+namespace traj::io::detail {
+
+constexpr double kPi = std::numbers::pi;
+
+void Checker::fail(std::string_view path, std::string_view what) const {
+  throw InputError(fmt::format("{}: {}", join_path(prefix, path), what));
+}
+
+std::string Checker::show(double si, Dim d) const { return show_quantity(si, d, units); }
+
+void Checker::positive(std::string_view path, double si, Dim d) const {
+  if (!(si > 0.0)) fail(path, fmt::format("must be > 0, got {}", show(si, d)));
+}
+
+void Checker::non_negative(std::string_view path, double si, Dim d) const {
+  if (!(si >= 0.0)) fail(path, fmt::format("must be >= 0, got {}", show(si, d)));
+}
+
+double Checker::required(std::string_view path, const OptD& v) const {
+  if (!v) fail(path, "required");
+  return *v;
+}
+
+namespace {
+
+void derive_body(const Checker& c, const BodyValues& b, Problem& p, bool needs_mass) {
+  if (!b.present) {
+    if (needs_mass) c.fail("body", "required when drag or spin is on (mass or weight, and a size)");
+    return;
+  }
+  if (b.mass && b.weight) c.fail("body.weight", "give mass or weight, not both");
+  if (b.diameter && b.radius) c.fail("body.radius", "give diameter or radius, not both");
+  if (b.mass) {
+    c.positive("body.mass", *b.mass, Dim::mass);
+    p.body.mass = *b.mass;
+  } else if (b.weight) {
+    c.positive("body.weight", *b.weight, Dim::force);
+    p.body.mass = *b.weight / p.gravity;  // the book: weight is m g
+  } else if (needs_mass) {
+    c.fail("body.mass", "required when drag or spin is on (or give weight)");
+  }
+  if (b.diameter) {
+    c.positive("body.diameter", *b.diameter, Dim::length);
+    p.body.diameter = *b.diameter;
+  } else if (b.radius) {
+    c.positive("body.radius", *b.radius, Dim::length);
+    p.body.diameter = 2.0 * *b.radius;
+  }
+  if (b.area) {
+    c.positive("body.area", *b.area, Dim::area);
+    p.body.area = *b.area;
+    if (p.body.diameter == 0.0) p.body.diameter = std::sqrt(4.0 * p.body.area / kPi);  // equivalent circle
+  } else if (p.body.diameter > 0.0) {
+    p.body.area = kPi * p.body.diameter * p.body.diameter / 4.0;
+  }
+  if (b.length) {
+    c.positive("body.length", *b.length, Dim::length);
+    p.body.length = *b.length;
+  }
+}
+
+// A rocket may omit launch (vertical from the origin), speed (0) and angle (90 deg).
+void derive_launch(const Checker& c, const LaunchValues& l, Problem& p, bool rocket) {
+  if (!l.present) {
+    if (!rocket) c.fail("launch", "required (speed and angle, or velocity)");
+    p.launch.direction = Vec3::UnitY();
+    return;
+  }
+  const double height = l.height.value_or(0.0);
+  c.non_negative("launch.height", height, Dim::length);
+  p.launch.position = Vec3(l.x.value_or(0.0), height, l.z.value_or(0.0));
+  if (l.velocity) {
+    if (l.speed) c.fail("launch.speed", "give velocity, or speed/angle/azimuth, not both");
+    if (l.angle) c.fail("launch.angle", "give velocity, or speed/angle/azimuth, not both");
+    if (l.azimuth) c.fail("launch.azimuth", "give velocity, or speed/angle/azimuth, not both");
+    p.launch.velocity = *l.velocity;
+    const double n = p.launch.velocity.norm();
+    if (n > 0.0) p.launch.direction = p.launch.velocity / n;
+    else if (rocket) c.fail("launch.velocity", "a rocket needs a direction: give a non-zero velocity, or angle");
+    return;
+  }
+  if (!l.speed && !rocket) c.fail("launch.speed", "required (or give velocity)");
+  const double speed = l.speed.value_or(0.0);
+  c.non_negative("launch.speed", speed, Dim::speed);
+  const double angle = l.angle.value_or(rocket ? kPi / 2 : 0.0);
+  if (!(std::fabs(angle) <= kPi / 2 + 1e-15)) {
+    c.fail("launch.angle", fmt::format("must be between -90 and 90 deg, got {:g} deg", angle * 180.0 / kPi));
+  }
+  const double azimuth = l.azimuth.value_or(0.0);
+  // Exact values at the common angles so vy = 0 really is 0 for a horizontal launch.
+  const double ca = std::cos(angle), sa = angle == 0.0 ? 0.0 : std::sin(angle);
+  const double cz = std::cos(azimuth), sz = azimuth == 0.0 ? 0.0 : std::sin(azimuth);
+  p.launch.direction = Vec3(ca * cz, sa, ca * sz);
+  if (std::fabs(angle) == kPi / 2) p.launch.direction = Vec3(0.0, angle > 0 ? 1.0 : -1.0, 0.0);
+  p.launch.velocity = speed * p.launch.direction;
+}
+
+DragDef derive_drag(const Checker& c, const DragValues& d) {
+  const bool table = !d.cd_table_path.empty();
+  const int n = int(d.linear.has_value()) + int(d.cd.has_value() || d.smooth_sphere) + int(table);
+  if (n != 1) c.fail("drag", "give exactly one of linear, cd, cd_table");
+  DragDef def;
+  if (d.linear) {
+    c.positive("drag.linear", *d.linear, Dim::mass_rate);
+    def.model = LinearDrag{*d.linear};
+  } else if (d.smooth_sphere) {
+    def.model = QuadraticDrag{SmoothSphereCd{}};
+  } else if (d.cd) {
+    c.positive("drag.cd", *d.cd, Dim::none);
+    def.model = QuadraticDrag{ConstantCd{*d.cd}};
+  } else {
+    if (!d.cd_table) c.fail("drag.cd_table", d.cd_table_error);
+    def.model = QuadraticDrag{*d.cd_table};
+  }
+  return def;
+}
+
+void derive_atmosphere(const Checker& c, const AtmosphereValues& v, Problem& p, UnitSystem units) {
+  AtmosphereDef& a = p.atmosphere;
+  // The book's densities: 1.225 kg/m^3, and 0.00237 slug/ft^3 in English units.
+  a.constant.density = units == UnitSystem::english ? to_si(0.00237, Dim::density, units) : 1.225;
+  if (!v.present) return;
+  const std::string model = v.model.value_or("constant");
+  if (model == "isa") {
+    a.model = AtmosphereModel::isa;
+    if (v.density) c.fail("atmosphere.density", "not used with model \"isa\" (it gives density and viscosity)");
+    if (v.viscosity) c.fail("atmosphere.viscosity", "not used with model \"isa\" (it gives density and viscosity)");
+    if (v.kinematic_viscosity) {
+      c.fail("atmosphere.kinematic_viscosity", "not used with model \"isa\" (it gives density and viscosity)");
+    }
+    a.site_altitude = v.site_altitude.value_or(0.0);
+    // The standard's range starts at -5 km; below it the layers are meaningless (and at -6356 km singular).
+    if (!(a.site_altitude >= -5000.0)) {
+      c.fail("atmosphere.site_altitude",
+             fmt::format("must be >= {}, got {}", c.show(-5000.0, Dim::length), c.show(a.site_altitude, Dim::length)));
+    }
+    a.temperature_offset = v.temperature_offset.value_or(0.0);
+    // The coldest ISA air (186.9 K, above 84.852 km) must stay above absolute zero.
+    const double coldest = isa1976(1e6).temperature;
+    if (!(a.temperature_offset > -coldest)) {
+      c.fail("atmosphere.temperature_offset",
+             fmt::format("must be > {:.4g} K (the air would fall below absolute zero), got {:g} K", -coldest,
+                         a.temperature_offset));
+    }
+    return;
+  }
+  if (model != "constant") c.fail("atmosphere.model", fmt::format("expected \"constant\" or \"isa\", got \"{}\"", model));
+  if (v.site_altitude) c.fail("atmosphere.site_altitude", "only used with model \"isa\"");
+  if (v.temperature_offset) c.fail("atmosphere.temperature_offset", "only used with model \"isa\"");
+  a.constant.density = v.density.value_or(a.constant.density);
+  c.positive("atmosphere.density", a.constant.density, Dim::density);
+  if (v.viscosity && v.kinematic_viscosity) {
+    c.fail("atmosphere.kinematic_viscosity", "give viscosity or kinematic_viscosity, not both");
+  }
+  if (v.viscosity) {
+    c.positive("atmosphere.viscosity", *v.viscosity, Dim::dynamic_viscosity);
+    a.constant.viscosity = *v.viscosity;
+  } else if (v.kinematic_viscosity) {
+    c.positive("atmosphere.kinematic_viscosity", *v.kinematic_viscosity, Dim::kinematic_viscosity);
+    a.constant.viscosity = *v.kinematic_viscosity * a.constant.density;
+  }
+}
+
+void derive_wind(const Checker& c, const WindValues& w, Problem& p) {
+  if (!w.present) return;
+  if (w.velocity) p.wind.velocity = *w.velocity;
+  for (std::size_t i = 0; i < w.layers.size(); ++i) {
+    const std::string at = fmt::format("wind.layers[{}]", i);
+    const double altitude = c.required(at + ".altitude", w.layers[i].altitude);
+    if (!w.layers[i].velocity) c.fail(at + ".velocity", "required");
+    const WindLayer layer{altitude, *w.layers[i].velocity};
+    if (!p.wind.layers.empty() && !(layer.altitude > p.wind.layers.back().altitude)) {
+      c.fail(at + ".altitude", "layers must be in strictly increasing altitude");
+    }
+    p.wind.layers.push_back(layer);
+  }
+}
+
+void derive_solver(const Checker& c, const SolverValues& v, Problem& p, bool& force_numeric) {
+  if (!v.present) return;
+  SolverDef& s = p.solver;
+  if (v.method) {
+    const std::string& m = *v.method;
+    if (m == "dopri5") s.method = Method::dopri5;
+    else if (m == "dop853") s.method = Method::dop853;
+    else if (m == "rk4") s.method = Method::rk4;
+    else if (m == "euler") s.method = Method::euler;
+    else c.fail("solver.method", fmt::format("expected \"dopri5\", \"dop853\", \"rk4\" or \"euler\", got \"{}\"", m));
+    if (s.method != Method::dopri5) force_numeric = true;
+  }
+  s.rtol = v.rtol.value_or(s.rtol);
+  c.positive("solver.rtol", s.rtol, Dim::none);
+  s.atol = v.atol.value_or(s.atol);
+  c.positive("solver.atol", s.atol, Dim::none);
+  s.dt = v.dt.value_or(s.dt);
+  c.positive("solver.dt", s.dt, Dim::time);
+  s.max_time = v.max_time.value_or(s.max_time);
+  c.positive("solver.max_time", s.max_time, Dim::time);
+  s.min_step = v.min_step.value_or(s.min_step);
+  c.positive("solver.min_step", s.min_step, Dim::time);
+  s.initial_step = v.initial_step.value_or(s.initial_step);
+  c.non_negative("solver.initial_step", s.initial_step, Dim::time);
+  s.max_steps = v.max_steps.value_or(s.max_steps);
+  if (s.max_steps <= 0) c.fail("solver.max_steps", fmt::format("must be > 0, got {}", s.max_steps));
+  force_numeric = v.numeric.value_or(force_numeric);
+}
+
+std::optional<LaunchCase> declared_case(const Checker& c, const std::optional<std::string>& name) {
+  if (!name) return std::nullopt;
+  for (LaunchCase lc : {LaunchCase::same_level, LaunchCase::target_higher, LaunchCase::target_lower, LaunchCase::dropped})
+    if (to_string(lc) == *name) return lc;
+  const std::string hint = closest(*name, {"same_level", "target_higher", "target_lower", "dropped"});
+  c.fail("case", hint.empty() ? fmt::format("unknown case \"{}\"", *name)
+                              : fmt::format("unknown case \"{}\" (did you mean \"{}\"?)", *name, hint));
+}
+
+}  // namespace
+
+Scenario derive(const ScenarioValues& v) {
+  const Checker c{v.prefix, v.units};
+  Scenario s;
+  s.units = v.units;
+  s.source = v.source;
+  s.index = v.index;
+  s.name = v.name.value_or(fmt::format("scenario{}", v.index + 1));
+  Problem& p = s.problem;
+  p.gravity = v.gravity.value_or(v.units == UnitSystem::english ? to_si(32.2, Dim::acceleration, v.units) : 9.8);
+  c.positive("gravity", p.gravity, Dim::acceleration);
+  if (v.drag.present) p.drag = derive_drag(c, v.drag);
+  const bool rocket_gives_mass = v.rocket.present && v.rocket.initial_mass.has_value();
+  derive_body(c, v.body, p, (p.drag.has_value() || v.spin.present) && !rocket_gives_mass);
+  if (p.drag && std::holds_alternative<QuadraticDrag>(p.drag->model) && p.body.area == 0.0) {
+    c.fail("body", "quadratic drag needs a size: diameter, radius or area");
+  }
+  derive_spin(c, v.spin, p);
+  derive_launch(c, v.launch, p, v.rocket.present);
+  if (v.target_present) {
+    p.target.height = v.target_height.value_or(0.0);
+    c.non_negative("target.height", p.target.height, Dim::length);
+  }
+  derive_rocket(c, v, p);
+  derive_mass_rate(c, v, p);
+  derive_atmosphere(c, v.atmosphere, p, v.units);
+  derive_wind(c, v.wind, p);
+  derive_solver(c, v.solver, p, s.force_numeric);
+  if (v.output_present) {
+    s.interval = v.output_interval.value_or(0.0);
+    c.positive("output.interval", s.interval, Dim::time);
+  }
+
+  s.launch_case = classify(p);
+  if (const auto declared = declared_case(c, v.declared_case)) {
+    const bool ok = *declared == s.launch_case ||
+                    (*declared == LaunchCase::target_lower && s.launch_case == LaunchCase::dropped);
+    if (!ok) {
+      c.fail("case", fmt::format("\"{}\" contradicts launch.height {} and target.height {} ({})", to_string(*declared),
+                                 c.show(p.launch.position.y(), Dim::length), c.show(p.target.height, Dim::length),
+                                 to_string(s.launch_case)));
+    }
+    if (*declared == LaunchCase::dropped && p.launch.velocity.y() != 0.0) {
+      c.fail("case", "\"dropped\" needs a horizontal launch (angle 0)");
+    }
+  }
+  if (closed_form_applies(p)) {
+    try {
+      VacuumFlight check(p);
+    } catch (const Unreachable& e) {
+      c.fail("target.height", fmt::format("target height {} is above the apex {}; unreachable",
+                                          c.show(e.target_height, Dim::length), c.show(e.apex_height, Dim::length)));
+    }
+  }
+  return s;
+}
+
+}  // namespace traj::io::detail

@@ -1,0 +1,178 @@
+// Dotted paths to the numeric scenario values that can be set directly
+// (scenario_values.hpp, value_setter). Setting one is what --set does to the
+// JSON document followed by a re-read, without the JSON: a key that --set
+// would create marks its object present, and a number replaces a string
+// ("cd": "smooth_sphere") just as it would in the document. The equivalence
+// test (tests/unit/derive_equivalence_test.cpp) compares the two for every
+// path of every shipped scenario.
+#include <charconv>
+#include <string_view>
+#include <vector>
+
+#include "scenario_values.hpp"
+
+namespace traj::io::detail {
+
+namespace {
+
+using SetFn = void (*)(ScenarioValues&, double, std::size_t, std::size_t);
+
+struct Scalar {
+  std::string_view path;
+  Dim dim;
+  SetFn set;
+};
+
+#define TRAJ_SCALAR(PATH, DIM, OBJ, FIELD)                                                              \
+  Scalar {                                                                                              \
+    PATH, DIM, [](ScenarioValues& v, double x, std::size_t, std::size_t) {                              \
+      v.OBJ.present = true;                                                                              \
+      v.OBJ.FIELD = x;                                                                                   \
+    }                                                                                                   \
+  }
+
+const Scalar kScalars[] = {
+    {"gravity", Dim::acceleration, [](ScenarioValues& v, double x, std::size_t, std::size_t) { v.gravity = x; }},
+    {"target.height", Dim::length,
+     [](ScenarioValues& v, double x, std::size_t, std::size_t) {
+       v.target_present = true;
+       v.target_height = x;
+     }},
+    {"output.interval", Dim::time,
+     [](ScenarioValues& v, double x, std::size_t, std::size_t) {
+       v.output_present = true;
+       v.output_interval = x;
+     }},
+    {"drag.cd", Dim::none,
+     [](ScenarioValues& v, double x, std::size_t, std::size_t) {
+       v.drag.present = true;
+       v.drag.smooth_sphere = false;
+       v.drag.cd = x;
+     }},
+    TRAJ_SCALAR("body.mass", Dim::mass, body, mass),
+    TRAJ_SCALAR("body.weight", Dim::force, body, weight),
+    TRAJ_SCALAR("body.diameter", Dim::length, body, diameter),
+    TRAJ_SCALAR("body.radius", Dim::length, body, radius),
+    TRAJ_SCALAR("body.area", Dim::area, body, area),
+    TRAJ_SCALAR("body.length", Dim::length, body, length),
+    TRAJ_SCALAR("launch.speed", Dim::speed, launch, speed),
+    TRAJ_SCALAR("launch.angle", Dim::angle, launch, angle),
+    TRAJ_SCALAR("launch.azimuth", Dim::angle, launch, azimuth),
+    TRAJ_SCALAR("launch.height", Dim::length, launch, height),
+    TRAJ_SCALAR("launch.x", Dim::length, launch, x),
+    TRAJ_SCALAR("launch.z", Dim::length, launch, z),
+    TRAJ_SCALAR("drag.linear", Dim::mass_rate, drag, linear),
+    TRAJ_SCALAR("atmosphere.density", Dim::density, atmosphere, density),
+    TRAJ_SCALAR("atmosphere.viscosity", Dim::dynamic_viscosity, atmosphere, viscosity),
+    TRAJ_SCALAR("atmosphere.kinematic_viscosity", Dim::kinematic_viscosity, atmosphere, kinematic_viscosity),
+    TRAJ_SCALAR("atmosphere.site_altitude", Dim::length, atmosphere, site_altitude),
+    TRAJ_SCALAR("atmosphere.temperature_offset", Dim::temperature_delta, atmosphere, temperature_offset),
+    TRAJ_SCALAR("spin.rate", Dim::angular_rate, spin, rate),
+    TRAJ_SCALAR("spin.cl", Dim::none, spin, cl),
+    TRAJ_SCALAR("spin.decay_time", Dim::time, spin, decay_time),
+    TRAJ_SCALAR("solver.rtol", Dim::none, solver, rtol),
+    TRAJ_SCALAR("solver.atol", Dim::none, solver, atol),
+    TRAJ_SCALAR("solver.dt", Dim::time, solver, dt),
+    TRAJ_SCALAR("solver.max_time", Dim::time, solver, max_time),
+    TRAJ_SCALAR("solver.min_step", Dim::time, solver, min_step),
+    TRAJ_SCALAR("solver.initial_step", Dim::time, solver, initial_step),
+    TRAJ_SCALAR("rocket.initial_mass", Dim::mass, rocket, initial_mass),
+    TRAJ_SCALAR("rocket.propellant_mass", Dim::mass, rocket, propellant_mass),
+    TRAJ_SCALAR("rocket.burn_rate", Dim::mass_rate, rocket, burn_rate),
+    TRAJ_SCALAR("rocket.exhaust_velocity", Dim::speed, rocket, exhaust_velocity),
+    TRAJ_SCALAR("rocket.isp", Dim::time, rocket, isp),
+    TRAJ_SCALAR("rocket.burn_time", Dim::time, rocket, burn_time),
+    TRAJ_SCALAR("rocket.rail_length", Dim::length, rocket, rail_length),
+    TRAJ_SCALAR("mass_rate.rate", Dim::mass_rate, mass_rate, rate),
+    TRAJ_SCALAR("mass_rate.min_mass", Dim::mass, mass_rate, min_mass),
+    TRAJ_SCALAR("mass_rate.max_mass", Dim::mass, mass_rate, max_mass),
+    TRAJ_SCALAR("mass_rate.duration", Dim::time, mass_rate, duration),
+};
+
+#undef TRAJ_SCALAR
+
+std::vector<std::string_view> split(std::string_view path) {
+  std::vector<std::string_view> parts;
+  for (std::size_t start = 0;;) {
+    const std::size_t dot = path.find('.', start);
+    parts.push_back(path.substr(start, dot == std::string_view::npos ? std::string_view::npos : dot - start));
+    if (dot == std::string_view::npos) return parts;
+    start = dot + 1;
+  }
+}
+
+// A JSON array index as --set reads one: digits only, fewer than 9.
+std::optional<std::size_t> index_of(std::string_view part) {
+  if (part.empty() || part.size() >= 9 || part.find_first_not_of("0123456789") != std::string_view::npos) {
+    return std::nullopt;
+  }
+  std::size_t i = 0;
+  std::from_chars(part.data(), part.data() + part.size(), i);
+  return i;
+}
+
+}  // namespace
+
+std::vector<std::string_view> scalar_value_paths() {
+  std::vector<std::string_view> out;
+  for (const Scalar& s : kScalars) out.push_back(s.path);
+  return out;
+}
+
+std::optional<ValueSetter> value_setter(const ScenarioValues& v, std::string_view path) {
+  for (const Scalar& s : kScalars)
+    if (s.path == path) return ValueSetter{s.dim, s.set};
+  // Components of a vector the scenario already gives as an array of three.
+  const std::vector<std::string_view> p = split(path);
+  const auto component = [&](std::string_view part) {
+    const auto i = index_of(part);
+    return i && *i < 3 ? i : std::nullopt;
+  };
+  if (p.size() == 3 && p[0] == "launch" && p[1] == "velocity" && v.launch.velocity) {
+    if (const auto i = component(p[2])) {
+      return ValueSetter{Dim::speed, [](ScenarioValues& w, double x, std::size_t a, std::size_t) {
+                           (*w.launch.velocity)[static_cast<int>(a)] = x;
+                         }, *i};
+    }
+  }
+  if (p.size() == 3 && p[0] == "spin" && p[1] == "axis" && v.spin.axis) {
+    if (const auto i = component(p[2])) {
+      return ValueSetter{Dim::none, [](ScenarioValues& w, double x, std::size_t a, std::size_t) {
+                           (*w.spin.axis)[static_cast<int>(a)] = x;
+                         }, *i};
+    }
+  }
+  if (p.size() == 2 && p[0] == "wind" && v.wind.array_form) {
+    if (const auto i = component(p[1])) {
+      return ValueSetter{Dim::speed, [](ScenarioValues& w, double x, std::size_t a, std::size_t) {
+                           (*w.wind.velocity)[static_cast<int>(a)] = x;
+                         }, *i};
+    }
+  }
+  if (p.size() == 3 && p[0] == "wind" && p[1] == "velocity" && !v.wind.array_form && v.wind.velocity) {
+    if (const auto i = component(p[2])) {
+      return ValueSetter{Dim::speed, [](ScenarioValues& w, double x, std::size_t a, std::size_t) {
+                           (*w.wind.velocity)[static_cast<int>(a)] = x;
+                         }, *i};
+    }
+  }
+  if (p.size() >= 4 && p[0] == "wind" && p[1] == "layers" && !v.wind.array_form) {
+    const auto n = index_of(p[2]);
+    if (!n || *n >= v.wind.layers.size()) return std::nullopt;
+    if (p.size() == 4 && p[3] == "altitude") {
+      return ValueSetter{Dim::length, [](ScenarioValues& w, double x, std::size_t a, std::size_t) {
+                           w.wind.layers[a].altitude = x;
+                         }, *n};
+    }
+    if (p.size() == 5 && p[3] == "velocity" && v.wind.layers[*n].velocity) {
+      if (const auto i = component(p[4])) {
+        return ValueSetter{Dim::speed, [](ScenarioValues& w, double x, std::size_t a, std::size_t b) {
+                             (*w.wind.layers[a].velocity)[static_cast<int>(b)] = x;
+                           }, *n, *i};
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace traj::io::detail

@@ -1,0 +1,234 @@
+// The parser: a scenario's JSON object to its typed values (scenario_values.hpp).
+// Keys, types and units are checked here; everything that relates one value
+// to another, and every default, is derive()'s (scenario_derive.cpp).
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "scenario_values.hpp"
+#include "traj/io/error.hpp"
+#include "traj/io/tables.hpp"
+
+namespace traj::io::detail {
+
+namespace {
+
+std::string resolve(const SourceInfo& src, const std::string& rel) {
+  const std::filesystem::path p(rel);
+  if (p.is_absolute() || src.base_dir.empty()) return rel;
+  return (std::filesystem::path(src.base_dir) / p).string();
+}
+
+std::optional<Vec3> opt_vec3(const Reader& r, std::string_view key, Dim d) {
+  if (!r.has(key)) return std::nullopt;
+  return r.vec3(key, d);
+}
+
+std::optional<bool> opt_bool(const Reader& r, std::string_view key) {
+  if (!r.has(key)) return std::nullopt;
+  return r.boolean_or(key, false);
+}
+
+UnitSystem read_units(const Reader& r) {
+  if (!r.has("units")) return UnitSystem::si;
+  const std::string u = r.string("units");
+  if (u == "si" || u == "SI") return UnitSystem::si;
+  if (u == "english" || u == "English") return UnitSystem::english;
+  r.fail("units", fmt::format("expected \"si\" or \"english\", got \"{}\"", u));
+}
+
+void read_body(const Reader& root, BodyValues& b) {
+  if (!root.has("body")) return;
+  const Reader r = root.object("body");
+  r.allow({"mass", "weight", "diameter", "radius", "area", "length"});
+  b.present = true;
+  b.mass = r.opt_quantity("mass", Dim::mass);
+  b.weight = r.opt_quantity("weight", Dim::force);
+  b.diameter = r.opt_quantity("diameter", Dim::length);
+  b.radius = r.opt_quantity("radius", Dim::length);
+  b.area = r.opt_quantity("area", Dim::area);
+  b.length = r.opt_quantity("length", Dim::length);
+}
+
+void read_launch(const Reader& root, LaunchValues& l) {
+  if (!root.has("launch")) return;
+  const Reader r = root.object("launch");
+  r.allow({"speed", "angle", "azimuth", "height", "velocity", "x", "z"});
+  l.present = true;
+  l.speed = r.opt_quantity("speed", Dim::speed);
+  l.angle = r.opt_quantity("angle", Dim::angle);
+  l.azimuth = r.opt_quantity("azimuth", Dim::angle);
+  l.height = r.opt_quantity("height", Dim::length);
+  l.x = r.opt_quantity("x", Dim::length);
+  l.z = r.opt_quantity("z", Dim::length);
+  l.velocity = opt_vec3(r, "velocity", Dim::speed);
+}
+
+void read_drag(const Reader& root, DragValues& d, const SourceInfo& src) {
+  if (!root.has("drag")) return;
+  const Reader r = root.object("drag");
+  r.allow({"linear", "cd", "cd_table"});
+  d.present = true;
+  d.linear = r.opt_quantity("linear", Dim::mass_rate);
+  if (r.has("cd")) {
+    const json& v = r.at("cd");
+    if (!v.is_string()) {
+      d.cd = r.quantity("cd", Dim::none);
+    } else if (v.get_ref<const std::string&>() == "smooth_sphere") {
+      d.smooth_sphere = true;
+    } else {
+      r.fail("cd", fmt::format("expected a number or \"smooth_sphere\", got \"{}\"", v.get<std::string>()));
+    }
+  }
+  if (r.has("cd_table")) {
+    d.cd_table_path = r.string("cd_table");
+    try {
+      d.cd_table = std::make_shared<const TableCd>(load_cd_table(resolve(src, d.cd_table_path)));
+    } catch (const IoError& e) {
+      d.cd_table_error = e.what();
+    } catch (const InputError& e) {  // a damaged table: the file and line
+      d.cd_table_error = e.what();
+    }
+  }
+}
+
+void read_atmosphere(const Reader& root, AtmosphereValues& a) {
+  if (!root.has("atmosphere")) return;
+  const Reader r = root.object("atmosphere");
+  r.allow({"model", "density", "viscosity", "kinematic_viscosity", "site_altitude", "temperature_offset"});
+  a.present = true;
+  a.model = r.opt_string("model");
+  a.density = r.opt_quantity("density", Dim::density);
+  a.viscosity = r.opt_quantity("viscosity", Dim::dynamic_viscosity);
+  a.kinematic_viscosity = r.opt_quantity("kinematic_viscosity", Dim::kinematic_viscosity);
+  a.site_altitude = r.opt_quantity("site_altitude", Dim::length);
+  a.temperature_offset = r.opt_quantity("temperature_offset", Dim::temperature_delta);
+}
+
+void read_wind(const Reader& root, WindValues& w) {
+  if (!root.has("wind")) return;
+  w.present = true;
+  if (root.at("wind").is_array()) {
+    w.array_form = true;
+    w.velocity = root.vec3("wind", Dim::speed);
+    return;
+  }
+  const Reader r = root.object("wind");
+  r.allow({"velocity", "layers"});
+  w.velocity = opt_vec3(r, "velocity", Dim::speed);
+  if (!r.has("layers")) return;
+  const json& layers = r.at("layers");
+  if (!layers.is_array()) r.fail("layers", fmt::format("expected an array, got {}", describe(layers)));
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    const Reader l(layers[i], fmt::format("{}[{}]", r.path("layers"), i), r.units());
+    l.allow({"altitude", "velocity"});
+    w.layers.push_back({l.opt_quantity("altitude", Dim::length), opt_vec3(l, "velocity", Dim::speed)});
+  }
+}
+
+void read_spin(const Reader& root, SpinValues& s) {
+  if (!root.has("spin")) return;
+  const Reader r = root.object("spin");
+  r.allow({"rate", "axis", "model", "cl", "decay_time", "use_model_cd"});
+  s.present = true;
+  s.rate = r.opt_quantity("rate", Dim::angular_rate);
+  s.axis = opt_vec3(r, "axis", Dim::none);
+  s.model = r.opt_string("model");
+  s.cl = r.opt_quantity("cl", Dim::none);
+  s.decay_time = r.opt_quantity("decay_time", Dim::time);
+  s.use_model_cd = opt_bool(r, "use_model_cd");
+}
+
+void read_solver(const Reader& root, SolverValues& s) {
+  if (!root.has("solver")) return;
+  const Reader r = root.object("solver");
+  r.allow({"method", "rtol", "atol", "dt", "max_time", "max_steps", "min_step", "initial_step", "numeric"});
+  s.present = true;
+  s.method = r.opt_string("method");
+  s.rtol = r.opt_quantity("rtol", Dim::none);
+  s.atol = r.opt_quantity("atol", Dim::none);
+  s.dt = r.opt_quantity("dt", Dim::time);
+  s.max_time = r.opt_quantity("max_time", Dim::time);
+  if (r.has("max_steps")) s.max_steps = r.integer_or("max_steps", 0);
+  s.min_step = r.opt_quantity("min_step", Dim::time);
+  s.initial_step = r.opt_quantity("initial_step", Dim::time);
+  s.numeric = opt_bool(r, "numeric");
+}
+
+void read_rocket(const Reader& root, RocketValues& k, const SourceInfo& src) {
+  if (!root.has("rocket")) return;
+  const Reader r = root.object("rocket");
+  r.allow({"motor", "initial_mass", "propellant_mass", "burn_rate", "exhaust_velocity", "isp", "burn_time",
+           "rail_length", "wait_for_liftoff"});
+  k.present = true;
+  if (r.has("motor")) {
+    k.motor_path = r.string("motor");
+    try {
+      k.motor = std::make_shared<const MotorFile>(load_motor(resolve(src, k.motor_path)));
+    } catch (const IoError& e) {
+      k.motor_error = e.what();
+    } catch (const InputError& e) {
+      k.motor_error = e.what();
+    }
+  }
+  k.initial_mass = r.opt_quantity("initial_mass", Dim::mass);
+  k.propellant_mass = r.opt_quantity("propellant_mass", Dim::mass);
+  k.burn_rate = r.opt_quantity("burn_rate", Dim::mass_rate);
+  k.exhaust_velocity = r.opt_quantity("exhaust_velocity", Dim::speed);
+  k.isp = r.opt_quantity("isp", Dim::time);
+  k.burn_time = r.opt_quantity("burn_time", Dim::time);
+  k.rail_length = r.opt_quantity("rail_length", Dim::length);
+  k.wait_for_liftoff = opt_bool(r, "wait_for_liftoff");
+}
+
+void read_mass_rate(const Reader& root, MassRateValues& m) {
+  if (!root.has("mass_rate")) return;
+  const Reader r = root.object("mass_rate");
+  r.allow({"rate", "min_mass", "max_mass", "duration"});
+  m.present = true;
+  m.rate = r.opt_quantity("rate", Dim::mass_rate);
+  m.min_mass = r.opt_quantity("min_mass", Dim::mass);
+  m.max_mass = r.opt_quantity("max_mass", Dim::mass);
+  m.duration = r.opt_quantity("duration", Dim::time);
+}
+
+}  // namespace
+
+ScenarioValues read_values(const json& j, const std::string& prefix, const SourceInfo& src, std::size_t index) {
+  const Reader top(j, prefix, UnitSystem::si);
+  top.allow({"name", "units", "case", "gravity", "body", "launch", "target", "drag", "atmosphere", "wind", "spin",
+             "solver", "output", "rocket", "mass_rate"});
+  ScenarioValues v;
+  v.prefix = prefix;
+  v.source = src.name;
+  v.index = index;
+  v.units = read_units(top);
+  const Reader r(j, prefix, v.units);
+  v.name = r.opt_string("name");
+  v.declared_case = r.opt_string("case");
+  v.gravity = r.opt_quantity("gravity", Dim::acceleration);
+  read_body(r, v.body);
+  read_launch(r, v.launch);
+  if (r.has("target")) {
+    const Reader t = r.object("target");
+    t.allow({"height"});
+    v.target_present = true;
+    v.target_height = t.opt_quantity("height", Dim::length);
+  }
+  read_drag(r, v.drag, src);
+  read_atmosphere(r, v.atmosphere);
+  read_wind(r, v.wind);
+  read_spin(r, v.spin);
+  read_solver(r, v.solver);
+  if (r.has("output")) {
+    const Reader o = r.object("output");
+    o.allow({"interval"});
+    v.output_present = true;
+    v.output_interval = o.opt_quantity("interval", Dim::time);
+  }
+  read_rocket(r, v.rocket, src);
+  read_mass_rate(r, v.mass_rate);
+  return v;
+}
+
+}  // namespace traj::io::detail

@@ -1,0 +1,173 @@
+#pragma once
+// A scenario's typed values: exactly what the user wrote, each converted to
+// SI, nothing derived and nothing checked beyond its type and unit. The one
+// way to a Problem is derive() (scenario_derive.cpp); the parser, --set,
+// sweeps, Monte Carlo draws, aim and plot --vary all change these values and
+// call it. A key the user left out is an empty optional: derive() supplies
+// the default, so a default is decided in one place.
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "json_reader.hpp"
+#include "traj/forces/drag.hpp"
+#include "traj/io/motor.hpp"
+#include "traj/io/scenario.hpp"
+#include "traj/io/units.hpp"
+#include "traj/vec.hpp"
+
+namespace traj::io::detail {
+
+using OptD = std::optional<double>;  // SI value, or absent
+
+struct BodyValues {
+  bool present = false;
+  OptD mass;      // kg
+  OptD weight;    // N
+  OptD diameter;  // m
+  OptD radius;    // m
+  OptD area;      // m^2
+  OptD length;    // m
+};
+
+struct LaunchValues {
+  bool present = false;
+  OptD speed;                   // m/s
+  OptD angle;                   // rad
+  OptD azimuth;                 // rad
+  OptD height;                  // m
+  OptD x, z;                    // m
+  std::optional<Vec3> velocity; // m/s
+};
+
+struct DragValues {
+  bool present = false;
+  OptD linear;                // kg/s
+  OptD cd;                    // dimensionless, a number
+  bool smooth_sphere = false; // "cd": "smooth_sphere"
+  std::string cd_table_path;  // as written ("" = absent)
+  std::shared_ptr<const TableCd> cd_table;  // loaded once by the parser
+  std::string cd_table_error;                // why it could not be, reported by derive()
+};
+
+struct AtmosphereValues {
+  bool present = false;
+  std::optional<std::string> model;
+  OptD density;              // kg/m^3
+  OptD viscosity;            // Pa s
+  OptD kinematic_viscosity;  // m^2/s
+  OptD site_altitude;        // m
+  OptD temperature_offset;   // K
+};
+
+struct WindLayerValues {
+  OptD altitude;                 // m
+  std::optional<Vec3> velocity;  // m/s
+};
+
+struct WindValues {
+  bool present = false;
+  bool array_form = false;       // "wind": [x, y, z]
+  std::optional<Vec3> velocity;  // m/s
+  std::vector<WindLayerValues> layers;
+};
+
+struct SpinValues {
+  bool present = false;
+  OptD rate;                     // rad/s
+  std::optional<Vec3> axis;      // dimensionless, as written (not normalised)
+  std::optional<std::string> model;
+  OptD cl;                       // dimensionless
+  OptD decay_time;               // s
+  std::optional<bool> use_model_cd;
+};
+
+struct SolverValues {
+  bool present = false;
+  std::optional<std::string> method;
+  OptD rtol, atol;      // dimensionless
+  OptD dt;              // s
+  OptD max_time;        // s
+  std::optional<long> max_steps;
+  OptD min_step;        // s
+  OptD initial_step;    // s
+  std::optional<bool> numeric;
+};
+
+struct RocketValues {
+  bool present = false;
+  std::string motor_path;  // as written ("" = absent)
+  std::shared_ptr<const MotorFile> motor;  // loaded once by the parser
+  std::string motor_error;                 // why it could not be, reported by derive()
+  OptD initial_mass;       // kg
+  OptD propellant_mass;    // kg
+  OptD burn_rate;          // kg/s
+  OptD exhaust_velocity;   // m/s
+  OptD isp;                // s
+  OptD burn_time;          // s
+  OptD rail_length;        // m
+  std::optional<bool> wait_for_liftoff;
+};
+
+struct MassRateValues {
+  bool present = false;
+  OptD rate;      // kg/s
+  OptD min_mass;  // kg
+  OptD max_mass;  // kg
+  OptD duration;  // s
+};
+
+struct ScenarioValues {
+  // Where the values came from, for messages: errors name prefix + JSON path.
+  std::string prefix;  // "" or "[3]" in a batch
+  std::string source;  // file name, "-" or "--set"
+  std::size_t index = 0;
+
+  std::optional<std::string> name;
+  UnitSystem units = UnitSystem::si;
+  std::optional<std::string> declared_case;
+  OptD gravity;  // m/s^2
+  BodyValues body;
+  LaunchValues launch;
+  OptD target_height;  // m
+  bool target_present = false;
+  DragValues drag;
+  AtmosphereValues atmosphere;
+  WindValues wind;
+  SpinValues spin;
+  SolverValues solver;
+  OptD output_interval;  // s
+  bool output_present = false;
+  RocketValues rocket;
+  MassRateValues mass_rate;
+};
+
+// The parser: one scenario object to values. Checks keys, types and units
+// only; loads the drag table and motor files (relative to src.base_dir).
+// Errors name prefix + the JSON path (not the source).
+ScenarioValues read_values(const json& j, const std::string& prefix, const SourceInfo& src, std::size_t index);
+
+// The derivation: values to a validated Scenario with its SI Problem. Every
+// default and every cross-field check lives here. Throws InputError naming
+// prefix + the JSON path (not the source).
+Scenario derive(const ScenarioValues& v);
+
+// A numeric value that can be set directly on the values, by dotted path
+// ("launch.angle", "wind.layers.1.velocity.0"): its dimension and a setter
+// taking SI. Empty when the path is not a plain number in these values (a
+// string, a bool, an unknown key, or wind.N on a wind object): then the
+// caller sets it on the JSON document and re-reads, which gives the same
+// values or the same message as --set.
+struct ValueSetter {
+  Dim dim = Dim::none;
+  void (*set)(ScenarioValues&, double si, std::size_t i, std::size_t j) = nullptr;
+  std::size_t i = 0, j = 0;  // array indices in the path, when it has them
+  void operator()(ScenarioValues& v, double si) const { set(v, si, i, j); }
+};
+std::optional<ValueSetter> value_setter(const ScenarioValues& v, std::string_view path);
+// The scalar paths value_setter knows ("gravity", "launch.angle", ...), for tests.
+std::vector<std::string_view> scalar_value_paths();
+
+}  // namespace traj::io::detail

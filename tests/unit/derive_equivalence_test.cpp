@@ -1,0 +1,180 @@
+// One path from scenario to answer: a value varied by io::Varier (sweep,
+// montecarlo, plot --vary) gives the same scenario and the same flight as
+// `--set path=value` through the parser, for every shipped scenario and
+// every path a sweep accepts for it: the numbers and strings the file holds
+// and every scalar path the direct setters know. Invalid values must give
+// the same message both ways.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "scenario_values.hpp"
+#include "traj/io/error.hpp"
+#include "traj/io/parameters.hpp"
+#include "traj/io/scenario.hpp"
+#include "traj/solve.hpp"
+
+namespace traj::io {
+namespace {
+
+constexpr double kRelTol = 1e-12;  // relative, the bound (the two routes should agree exactly)
+
+using nlohmann::json;
+
+std::string shortest(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// Every leaf of the document as a dotted path (array elements by index, as --set writes them).
+void leaves(const json& j, const std::string& at, std::vector<std::pair<std::string, const json*>>& out) {
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) leaves(*it, at.empty() ? it.key() : at + "." + it.key(), out);
+  } else if (j.is_array()) {
+    for (std::size_t i = 0; i < j.size(); ++i) leaves(j[i], at + "." + std::to_string(i), out);
+  } else if (!at.empty()) {
+    out.emplace_back(at, &j);
+  }
+}
+
+// A plausible value of each dimension for paths the file does not give.
+double typical(Dim d) {
+  switch (d) {
+    case Dim::angle: return 25.0;
+    case Dim::speed: return 30.0;
+    case Dim::length: return 0.4;
+    case Dim::mass: return 0.3;
+    case Dim::time: return 3.0;
+    case Dim::acceleration: return 9.7;
+    case Dim::density: return 1.1;
+    case Dim::area: return 0.01;
+    case Dim::force: return 2.0;
+    case Dim::mass_rate: return 0.02;
+    case Dim::angular_rate: return 150.0;
+    case Dim::temperature_delta: return 5.0;
+    default: return 0.3;
+  }
+}
+
+struct Outcome {
+  std::string error;  // empty: the scenario is valid
+  Scenario scenario;
+  Summary summary;
+};
+
+Outcome fly(const std::function<Scenario()>& make) {
+  Outcome o;
+  try {
+    o.scenario = make();
+  } catch (const InputError& e) {
+    o.error = e.what();
+    return o;
+  }
+  o.summary = solve(o.scenario.problem, SolveOptions{0.0, o.scenario.force_numeric}, nullptr);
+  return o;
+}
+
+bool close(double a, double b) { return a == b || std::fabs(a - b) <= kRelTol * std::max(std::fabs(a), std::fabs(b)); }
+
+::testing::AssertionResult same(const Outcome& a, const Outcome& b) {
+  if (a.error != b.error) return ::testing::AssertionFailure() << "vary: \"" << a.error << "\" set: \"" << b.error << "\"";
+  if (!a.error.empty()) return ::testing::AssertionSuccess();
+  const Summary &x = a.summary, &y = b.summary;
+  if (x.status != y.status) return ::testing::AssertionFailure() << "status differs";
+  const double fx[] = {x.time_of_flight, x.range, x.apex.t, x.max_speed, a.scenario.problem.body.mass,
+                       a.scenario.problem.body.area, default_interval(a.scenario)};
+  const double fy[] = {y.time_of_flight, y.range, y.apex.t, y.max_speed, b.scenario.problem.body.mass,
+                       b.scenario.problem.body.area, default_interval(b.scenario)};
+  for (std::size_t i = 0; i < std::size(fx); ++i)
+    if (!close(fx[i], fy[i])) return ::testing::AssertionFailure() << "field " << i << ": " << fx[i] << " vs " << fy[i];
+  for (int i = 0; i < x.impact.x.size(); ++i) {
+    if (!close(x.impact.x[i], y.impact.x[i]) || !close(x.apex.x[i], y.apex.x[i])) {
+      return ::testing::AssertionFailure() << "state component " << i << ": " << x.impact.x[i] << " vs " << y.impact.x[i];
+    }
+  }
+  if (a.scenario.launch_case != b.scenario.launch_case || a.scenario.interval != b.scenario.interval ||
+      a.scenario.force_numeric != b.scenario.force_numeric) {
+    return ::testing::AssertionFailure() << "scenario fields differ";
+  }
+  return ::testing::AssertionSuccess();
+}
+
+std::string read(const std::filesystem::path& p) {
+  std::ifstream f(p);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+TEST(DeriveEquivalenceTest, EveryShippedScenarioEveryPath) {
+  const std::filesystem::path dir = std::filesystem::path(TRAJ_SOURCE_DIR) / "scenarios";
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().extension() == ".json") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  ASSERT_GE(files.size(), 30u);
+  std::size_t compared = 0, direct = 0, invalid = 0;
+  for (const auto& file : files) {
+    const json doc = json::parse(read(file));
+    std::vector<json> objects = doc.is_array() ? std::vector<json>(doc.begin(), doc.end()) : std::vector<json>{doc};
+    for (const json& object : objects) {
+      const std::string text = object.dump();
+      const SourceInfo src{file.filename().string(), dir.string()};
+      const Varier base(text, src, {}, {});
+      std::vector<std::pair<std::string, const json*>> found;
+      leaves(object, "", found);
+      std::vector<std::pair<std::string, std::vector<double>>> cases;
+      std::set<std::string> seen;
+      for (const auto& [path, leaf] : found) {
+        seen.insert(path);
+        const double x = leaf->is_number() ? leaf->get<double>() : 1.5;
+        cases.push_back({path, {x * 1.1 + 0.1, x * 0.5, -x - 1.0}});
+      }
+      for (std::string_view p : detail::scalar_value_paths()) {
+        if (seen.count(std::string(p))) continue;
+        const auto setter = detail::value_setter(*base.base().values, p);
+        ASSERT_TRUE(setter.has_value()) << p;
+        const double t = typical(setter->dim);
+        cases.push_back({std::string(p), {t, 2.0 * t}});
+      }
+      for (const auto& [path, values] : cases) {
+        const Varier v(text, src, {}, {path});
+        direct += v.direct(0) ? 1 : 0;
+        for (double value : values) {
+          SCOPED_TRACE(file.filename().string() + " " + path + "=" + shortest(value));
+          const Outcome a = fly([&] {
+            Scenario s;
+            v.apply({value}, s);
+            return s;
+          });
+          const Outcome b = fly([&] {
+            return parse_scenarios(text, src, {Override{path, shortest(value)}}).at(0);
+          });
+          EXPECT_TRUE(same(a, b));
+          ++compared;
+          invalid += a.error.empty() ? 0 : 1;
+        }
+      }
+    }
+  }
+  // The suite must really exercise both outcomes and the direct setters.
+  EXPECT_GT(compared, 2000u);
+  EXPECT_GT(direct, 1000u);
+  EXPECT_GT(invalid, 200u);
+  EXPECT_LT(invalid, compared / 2);
+  std::printf("compared %zu points (%zu direct paths), %zu invalid\n", compared, direct, invalid);
+}
+
+}  // namespace
+}  // namespace traj::io
