@@ -131,7 +131,10 @@ TEST(DeriveEquivalenceTest, EveryShippedScenarioEveryPath) {
     for (const json& object : objects) {
       const std::string text = object.dump();
       const SourceInfo src{file.filename().string(), dir.string()};
-      const Varier base(text, src, {}, {});
+      // Both routes get the same step cap, so a varied value that makes the flight stiff
+      // (a spinning rocket, a huge viscosity) ends in bounded time.
+      const std::vector<Override> cap{Override{"solver.max_steps", "20000"}};
+      const Varier base(text, src, cap, {});
       std::vector<std::pair<std::string, const json*>> found;
       leaves(object, "", found);
       std::vector<std::pair<std::string, std::vector<double>>> cases;
@@ -149,7 +152,8 @@ TEST(DeriveEquivalenceTest, EveryShippedScenarioEveryPath) {
         cases.push_back({std::string(p), {t, 2.0 * t}});
       }
       for (const auto& [path, values] : cases) {
-        const Varier v(text, src, {}, {path});
+        if (path == "solver.max_steps") continue;  // the cap itself
+        const Varier v(text, src, cap, {path});
         direct += v.direct(0) ? 1 : 0;
         for (double value : values) {
           SCOPED_TRACE(file.filename().string() + " " + path + "=" + shortest(value));
@@ -159,7 +163,7 @@ TEST(DeriveEquivalenceTest, EveryShippedScenarioEveryPath) {
             return s;
           });
           const Outcome b = fly([&] {
-            return parse_scenarios(text, src, {Override{path, shortest(value)}}).at(0);
+            return parse_scenarios(text, src, {cap[0], Override{path, shortest(value)}}).at(0);
           });
           EXPECT_TRUE(same(a, b));
           ++compared;
