@@ -38,8 +38,8 @@ struct SolverDef {
   double rtol = 1e-10;       // relative tolerance (dopri5, dop853)
   double atol = 1e-10;       // absolute tolerance, SI units of each component (dopri5, dop853)
   double dt = 1e-3;          // s, fixed step (rk4, euler)
-  double max_time = 60.0;    // s, the run ends with Status::max_time here
-  long max_steps = 10'000'000;
+  double max_time = 60.0;    // s, the run ends with Status::max_time here (scenarios: traj::default_max_time)
+  long max_steps = 10'000'000;  // scenarios: traj::default_max_steps
   double min_step = 1e-12;   // s, below this an adaptive run ends with step_underflow
   double initial_step = 0.0; // s, 0 = chosen automatically
 };

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "traj/terminal.hpp"
 #include "traj/vacuum.hpp"
 
 namespace traj {
@@ -42,6 +44,50 @@ double simulated_time_bound(const Problem& p, bool closed_form) {
     }
   }
   return p.solver.max_time;
+}
+
+double default_max_time(const Problem& p) {
+  const double g = p.gravity;
+  double up = std::max(p.launch.velocity.y(), 0.0);  // m/s, the fastest upward speed
+  double burn = 0.0;                                 // s
+  double lightest = p.body.mass;                     // kg
+  if (p.rocket) {
+    const RocketDef& r = *p.rocket;
+    burn = burn_time(r.motor);
+    const double m0 = p.body.mass, m1 = m0 - r.propellant_mass;
+    up += total_impulse(r.motor) / r.propellant_mass * std::log(m0 / m1);  // the rocket equation, no losses
+    lightest = m1;
+  }
+  if (p.mass_rate && p.mass_rate->rate < 0.0 && std::isfinite(p.mass_rate->duration)) {
+    lightest = p.body.mass + p.mass_rate->rate * p.mass_rate->duration;
+  }
+  const double height = std::max(p.launch.position.y() - p.target.height, 0.0) + up * burn + up * up / (2.0 * g);
+  double down = std::sqrt(2.0 * height / g);
+  if (p.drag) {
+    TerminalInput in;
+    in.mass = lightest;
+    in.gravity = g;
+    in.area = p.body.area;
+    in.diameter = p.body.diameter;
+    in.drag = *p.drag;
+    in.air = p.atmosphere.at(std::min(0.0, p.target.height));  // the densest air: the ground's
+    const double vt = terminal_velocity(in);
+    if (std::isfinite(vt) && vt > 0.0) {
+      const double x = g * height / (vt * vt);
+      const double fall = vt / g * (x > 20.0 ? x + std::log(2.0) : std::acosh(std::exp(x)));
+      down = std::max(down, fall);
+    }
+  }
+  const double factor = p.spin ? 4.0 : 2.0;
+  const double t = factor * (burn + up / g + down) + 10.0;
+  return std::isfinite(t) ? t : std::numeric_limits<double>::max();
+}
+
+long default_max_steps(const Problem& p) {
+  constexpr long kAdaptive = 1'000'000;
+  if (p.solver.method == Method::dopri5 || p.solver.method == Method::dop853) return kAdaptive;
+  const double n = 2.0 * p.solver.max_time / p.solver.dt;
+  return n < 1e12 ? std::max(kAdaptive, static_cast<long>(n)) : 1'000'000'000'000L;
 }
 
 }  // namespace traj

@@ -12,6 +12,7 @@
 #include "scenario_derive.hpp"
 #include "scenario_values.hpp"
 #include "traj/io/error.hpp"
+#include "traj/flight_time.hpp"
 #include "traj/solve.hpp"
 #include "traj/vacuum.hpp"
 
@@ -264,6 +265,12 @@ Scenario derive(const ScenarioValues& v) {
     s.interval = v.output_interval.value_or(0.0);
     c.positive("output.interval", s.interval, Dim::time);
   }
+
+  // Limits the user left out follow from the problem (traj/flight_time.hpp).
+  s.explicit_max_time = v.solver.max_time.has_value();
+  s.explicit_max_steps = v.solver.max_steps.has_value();
+  if (!s.explicit_max_time) p.solver.max_time = default_max_time(p);
+  if (!s.explicit_max_steps) p.solver.max_steps = default_max_steps(p);
 
   s.launch_case = classify(p);
   if (const auto declared = declared_case(c, v.declared_case)) {

@@ -11,6 +11,8 @@ namespace traj::io::detail {
 
 namespace {
 
+constexpr double kDefaultRailLength = 1.0;  // m, a launch rod (OpenRocket's default)
+
 bool body_has_mass(const ScenarioValues& v) { return v.body.mass.has_value() || v.body.weight.has_value(); }
 
 RocketDef motor_rocket(const Checker& c, const ScenarioValues& v, Problem& p) {
@@ -105,8 +107,15 @@ void derive_rocket(const Checker& c, const ScenarioValues& v, Problem& p) {
   if (!v.rocket.present) return;
   if (v.mass_rate.present) c.fail("mass_rate", "not used with rocket (a rocket's mass change is its burn)");
   RocketDef def = !v.rocket.motor_path.empty() ? motor_rocket(c, v, p) : constant_burn(c, v, p);
-  def.rail_length = v.rocket.rail_length.value_or(0.0);
+  def.rail_length = v.rocket.rail_length.value_or(kDefaultRailLength);
   c.non_negative("rocket.rail_length", def.rail_length, Dim::length);
+  if (def.rail_length == 0.0 && std::fabs(p.launch.direction.y()) < 1.0) {
+    c.fail("rocket.rail_length",
+           fmt::format("0 (no launch guide) needs a vertical launch, got angle {:.6g} deg: off the vertical, gravity "
+                       "tips an unguided rocket over before it has speed; give a rail length > 0 (default {})",
+                       std::asin(std::clamp(p.launch.direction.y(), -1.0, 1.0)) * 180.0 / 3.14159265358979323846,
+                       c.show(kDefaultRailLength, Dim::length)));
+  }
   def.wait_for_liftoff = v.rocket.wait_for_liftoff.value_or(true);
   if (p.launch.position.y() <= p.target.height && !(p.launch.direction.y() > 0.0)) {
     c.fail("launch.angle", "a rocket launched from the impact plane must point upwards (angle > 0)");

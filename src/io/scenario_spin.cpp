@@ -38,7 +38,12 @@ void derive_spin(const Checker& c, const SpinValues& s, Problem& p) {
     def.axis = *s.axis / n;
   }
 
-  const std::string name = s.model.value_or("kutta_sphere");
+  if (!s.model) {
+    c.fail("spin.model",
+           "required: kutta_sphere or kutta_cylinder (the book's ideal-flow lift, several times too large for real "
+           "balls), cl (a constant C_L, give spin.cl), nathan or sawicki (baseball fits), ferguson (golf fit)");
+  }
+  const std::string& name = *s.model;
   def.model = parse_model(c, name);
   if (auto* cl = std::get_if<ConstantCl>(&def.model)) {
     if (!s.cl) c.fail("spin.cl", "required with model \"cl\" (the constant lift coefficient)");

@@ -55,7 +55,7 @@ TEST(SpinCliTest, SummaryReportsSpinFactorAndCdModel) {
 }
 
 TEST(SpinCliTest, SummaryCsvHasSpinFactorColumn) {
-  const RunResult r = run_traj(cmd("summary", {"--format", "csv", "--set", "spin.rate=400"}));
+  const RunResult r = run_traj(cmd("summary", {"--format", "csv", "--set", "spin.rate=400", "--set", "spin.model=kutta_sphere"}));
   ASSERT_EQ(r.rc, 0) << r.err;
   const auto ls = lines(r.out);
   ASSERT_EQ(ls.size(), 2u);
@@ -63,7 +63,7 @@ TEST(SpinCliTest, SummaryCsvHasSpinFactorColumn) {
 }
 
 TEST(SpinCliTest, AnalyticSolverRefusedWithSpin) {
-  const RunResult r = run_traj(cmd("summary", {"--solver", "analytic", "--set", "spin.rate=100"}));
+  const RunResult r = run_traj(cmd("summary", {"--solver", "analytic", "--set", "spin.rate=100", "--set", "spin.model=kutta_sphere"}));
   EXPECT_EQ(r.rc, 2);
   EXPECT_NE(r.err.find("closed form does not apply"), std::string::npos) << r.err;
 }
@@ -106,7 +106,7 @@ const BadSpin kBadSpin[] = {
      "spin.model: unknown model \"wing\" (expected kutta_sphere"},
     {"MissingCl", cmd("run", {"--set", "spin.rate=10", "--set", "spin.model=cl"}), "",
      "spin.cl: required with model \"cl\""},
-    {"ClWithOtherModel", cmd("run", {"--set", "spin.rate=10", "--set", "spin.cl=0.2"}), "",
+    {"ClWithOtherModel", cmd("run", {"--set", "spin.rate=10", "--set", "spin.model=nathan", "--set", "spin.cl=0.2"}), "",
      "spin.cl: only used with model \"cl\""},
     {"CylinderWithoutLength", cmd("run", {"--set", "spin.rate=10", "--set", "spin.model=kutta_cylinder"}), "",
      "body.length: required by spin.model \"kutta_cylinder\""},
@@ -117,7 +117,7 @@ const BadSpin kBadSpin[] = {
     {"MissingRate", cmd("run", {"--set", "spin.model=sawicki"}), "", "spin.rate: required"},
     {"RateWrongUnit", cmd("run", {"--set", "spin.rate=3000 m"}), "",
      "spin.rate: unit \"m\" is a length, expected a"},
-    {"NonPositiveDecay", cmd("run", {"--set", "spin.rate=10", "--set", "spin.decay_time=0"}), "",
+    {"NonPositiveDecay", cmd("run", {"--set", "spin.rate=10", "--set", "spin.model=sawicki", "--set", "spin.decay_time=0"}), "",
      "spin.decay_time: must be > 0"},
     {"UseModelCdOnSawicki", cmd("run", {"--set", "spin.rate=10", "--set", "spin.model=sawicki", "--set",
                                         "spin.use_model_cd=false"}),
@@ -125,8 +125,8 @@ const BadSpin kBadSpin[] = {
     {"NathanWithLinearDrag", cmd("run", {"--set", "spin.rate=10", "--set", "spin.model=nathan", "--set",
                                          "drag.linear=0.01"}),
      "", "spin.model: \"nathan\" sets C_D, which needs quadratic drag"},
-    {"NoBodySize", {"run", "--set", "body.mass=0.1", "--set", "launch.speed=10", "--set", "spin.rate=10"}, "",
-     "body.diameter: required by spin.model \"kutta_sphere\""},
+    {"NoBodySize", {"run", "--set", "body.mass=0.1", "--set", "launch.speed=10", "--set", "spin.rate=10", "--set", "spin.model=sawicki"}, "",
+     "body.diameter: required by spin.model \"sawicki\""},
     {"NoMass", {"run", "--set", "launch.speed=10", "--set", "spin.rate=10"}, "", "body: required when drag or spin"},
     {"SpinUnknownKey", cmd("run", {"--set", "spin.rate=10", "--set", "spin.rpm=10"}), "",
      "spin.rpm: unknown key"},

@@ -75,7 +75,7 @@ const Extreme kExtremes[] = {
     {"AngleMinus90FromHeight", R"({"launch":{"speed":50,"angle":-90,"height":100},)" BALL R"(,"drag":{"cd":0.5}})",
      {"impact"}},
     {"AngleMinus90AtTarget", R"({"launch":{"speed":50,"angle":-90},)" BALL R"(,"drag":{"cd":0.5}})", {"impact"}},
-    {"EnormousDrag", R"({"launch":{"speed":50,"angle":45,"height":10},"body":{"mass":1e-3,"diameter":0.1},"drag":{"cd":1e6}})",
+    {"EnormousDrag", R"({"launch":{"speed":50,"angle":45,"height":10},"body":{"mass":1e-3,"diameter":0.1},"drag":{"cd":1e6},"solver":{"max_time":60}})",
      {"max_time"}},
     {"TinyMassDefaultMinStep", R"({"launch":{"speed":50,"angle":45,"height":10},"body":{"mass":1e-12,"diameter":0.1},"drag":{"cd":0.5}})",
      {"step_underflow"}},
@@ -96,7 +96,7 @@ const Extreme kExtremes[] = {
     {"TinyGravityVacuum", R"({"launch":{"speed":50,"angle":45},"gravity":1e-300})", {"impact"}},
     {"HugeSpeedDrag", R"({"launch":{"speed":1e300,"angle":45},)" BALL R"(,"drag":{"cd":0.5}})", {"non_finite"}},
     {"NoAirFarAbove", R"({"launch":{"speed":0,"height":1e8},)" BALL R"(,"drag":{"cd":"smooth_sphere"},"atmosphere":{"model":"isa"}})",
-     {"max_time"}},
+     {"impact"}},  // the default max_time covers the vacuum fall
     {"IntervalLongerThanFlight", R"({"launch":{"speed":50,"angle":45},"output":{"interval":1000}})", {"impact"}},
 };
 #undef BALL

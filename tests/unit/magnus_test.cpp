@@ -204,15 +204,15 @@ io::Scenario parse(const std::string& spin_json) {
 }
 
 TEST(MagnusTest, ScenarioSpinUnits) {
-  EXPECT_NEAR(parse(R"({"rate":"3000 rpm"})").problem.spin->rate, 100.0 * kPi, 100.0 * kPi * kRateRel);
-  EXPECT_NEAR(parse(R"({"rate":"60 rps"})").problem.spin->rate, 120.0 * kPi, 120.0 * kPi * kRateRel);
-  EXPECT_EQ(parse(R"({"rate":-25})").problem.spin->rate, -25.0);  // bare number: rad/s
+  EXPECT_NEAR(parse(R"({"rate":"3000 rpm","model":"kutta_sphere"})").problem.spin->rate, 100.0 * kPi, 100.0 * kPi * kRateRel);
+  EXPECT_NEAR(parse(R"({"rate":"60 rps","model":"kutta_sphere"})").problem.spin->rate, 120.0 * kPi, 120.0 * kPi * kRateRel);
+  EXPECT_EQ(parse(R"({"rate":-25,"model":"kutta_sphere"})").problem.spin->rate, -25.0);  // bare number: rad/s
   const io::Scenario s = parse(R"({"rate":10,"axis":[0,3,4],"model":"cl","cl":0.2})");
   EXPECT_NEAR(s.problem.spin->axis.y(), 0.6, 1e-15);
   EXPECT_NEAR(s.problem.spin->axis.z(), 0.8, 1e-15);
   EXPECT_EQ(std::get<ConstantCl>(s.problem.spin->model).cl, 0.2);
-  EXPECT_TRUE(std::holds_alternative<KuttaSphereLift>(parse(R"({"rate":1})").problem.spin->model));
-  EXPECT_NEAR(launch_spin_factor(parse(R"({"rate":400})").problem), 0.037 * 400 / 40, 1e-15);
+  EXPECT_THROW(parse(R"({"rate":1})"), io::InputError);  // spin.model is required
+  EXPECT_NEAR(launch_spin_factor(parse(R"({"rate":400,"model":"sawicki"})").problem), 0.037 * 400 / 40, 1e-15);
 }
 
 TEST(MagnusTest, ScenarioRejectsBadSpin) {

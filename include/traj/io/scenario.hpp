@@ -25,6 +25,8 @@ struct Scenario {
   LaunchCase launch_case = LaunchCase::same_level;  // from the heights (and declared case, if any)
   double interval = 0.0;        // s between output rows; 0 = chosen automatically
   bool force_numeric = false;   // solver.numeric: integrate even in vacuum
+  bool explicit_max_time = false;   // solver.max_time given (else it follows from the problem)
+  bool explicit_max_steps = false;  // solver.max_steps given
   std::string source;           // file name, "-" for stdin, or "--set"
   std::size_t index = 0;        // position in its file's batch
   // What the user wrote (typed, SI), from which `problem` was derived; what
