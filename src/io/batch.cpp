@@ -72,7 +72,9 @@ bool DocumentReader::next(Document& d) {
       head += line;
       head += '\n';
       if (blank(line)) continue;
-      if (json::accept(line)) {  // a complete value on one line: JSON Lines
+      // A complete value on one line: JSON Lines. (A NUL byte would end the value early:
+      // such a file is one document, and its parse names the byte.)
+      if (line.find('\0') == std::string::npos && json::accept(line)) {
         jsonl_ = true;
         d.text = std::move(line);
         d.line = line_no_;

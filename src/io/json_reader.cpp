@@ -17,12 +17,18 @@ std::string join_path(std::string_view parent, std::string_view key) {
   return fmt::format("{}.{}", parent, key);
 }
 
+std::string clip(std::string_view text) {
+  constexpr std::size_t kMax = 64;
+  if (text.size() <= kMax) return std::string(text);
+  return fmt::format("{}... ({} characters)", text.substr(0, kMax), text.size());
+}
+
 std::string describe(const json& j) {
   switch (j.type()) {
     case json::value_t::null: return "null";
     case json::value_t::object: return "an object";
     case json::value_t::array: return "an array";
-    case json::value_t::string: return fmt::format("the string \"{}\"", j.get_ref<const std::string&>());
+    case json::value_t::string: return fmt::format("the string \"{}\"", clip(j.get_ref<const std::string&>()));
     case json::value_t::boolean: return j.get<bool>() ? "true" : "false";
     case json::value_t::number_integer:
     case json::value_t::number_unsigned:
@@ -83,11 +89,11 @@ void Reader::allow(std::initializer_list<std::string_view> keys) const {
   for (auto it = j_.begin(); it != j_.end(); ++it) {
     const std::string& k = it.key();
     if (std::find(keys.begin(), keys.end(), k) != keys.end()) continue;
-    const std::string hint = closest(k, keys);
+    const std::string hint = k.size() <= 64 ? closest(k, keys) : std::string();
     if (!hint.empty()) throw InputError(fmt::format("{}: unknown key (did you mean \"{}\"?)", path(k), hint));
     std::string list;
     for (std::string_view c : keys) list += fmt::format("{}{}", list.empty() ? "" : ", ", c);
-    throw InputError(fmt::format("{}: unknown key (expected one of: {})", path(k), list));
+    throw InputError(fmt::format("{}: unknown key (expected one of: {})", path(clip(k)), list));
   }
 }
 

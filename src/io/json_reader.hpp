@@ -17,6 +17,8 @@ using json = nlohmann::json;
 
 std::string join_path(std::string_view parent, std::string_view key);
 std::string describe(const json& j);  // "a string", "an array", ...
+// A user's text for a message: at most 64 characters, longer ones cut with "...".
+std::string clip(std::string_view text);
 // Closest candidate within a small edit distance, or "".
 std::string closest(std::string_view word, std::initializer_list<std::string_view> candidates);
 

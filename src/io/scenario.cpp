@@ -1,5 +1,6 @@
 #include "traj/io/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -53,10 +54,18 @@ void apply_override(json& doc, const Override& o) {
   *node = std::move(value);
 }
 
+std::string line_col(std::string_view text, std::size_t end);
+
 std::string parse_error_message(std::string_view text, const json::parse_error& e, const std::string& name) {
+  std::string what = e.what();
+  if (const std::size_t p = what.find(": ", what.find("parse error")); p != std::string::npos) what = what.substr(p + 2);
+  return fmt::format("{}:{}: malformed JSON: {}", name, line_col(text, e.byte == 0 ? 0 : e.byte - 1), what);
+}
+
+// Where byte `end` of `text` is: "line:col", both from 1.
+std::string line_col(std::string_view text, std::size_t end) {
   std::size_t line = 1, col = 1;
-  const std::size_t end = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
-  for (std::size_t i = 0; i < end; ++i) {
+  for (std::size_t i = 0; i < std::min(end, text.size()); ++i) {
     if (text[i] == '\n') {
       ++line;
       col = 1;
@@ -64,10 +73,35 @@ std::string parse_error_message(std::string_view text, const json::parse_error& 
       ++col;
     }
   }
-  std::string what = e.what();
-  if (const std::size_t p = what.find(": ", what.find("parse error")); p != std::string::npos) what = what.substr(p + 2);
-  return fmt::format("{}:{}:{}: malformed JSON: {}", name, line, col, what);
+  return fmt::format("{}:{}", line, col);
 }
+
+// The parser's walk, for duplicate keys: the open objects and arrays, the
+// keys each object has seen, and the path to the current value.
+struct Walk {
+  struct Frame {
+    bool object = true;
+    std::vector<std::string> keys;  // objects: seen so far (small: a linear search)
+    std::size_t index = 0;          // arrays: the element being read
+  };
+  std::vector<Frame> frames;
+
+  std::string path(std::string_view last) const {
+    std::string out;
+    for (std::size_t i = 0; i + 1 < frames.size(); ++i) {
+      const Frame& f = frames[i];
+      out = f.object ? detail::join_path(out, detail::clip(f.keys.back())) : fmt::format("{}[{}]", out, f.index);
+    }
+    return detail::join_path(out, detail::clip(last));
+  }
+  void value_done() {
+    if (!frames.empty() && !frames.back().object) ++frames.back().index;
+  }
+};
+
+struct DuplicateKey {
+  std::string path;
+};
 
 }  // namespace
 
@@ -81,8 +115,35 @@ Override parse_override(std::string_view text) {
 
 namespace detail {
 json parse_document(std::string_view text, const std::string& name) {
+  // JSON text has no NUL byte; one would end the document early in a C string.
+  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+    throw InputError(fmt::format("{}:{}: malformed JSON: a NUL byte", name, line_col(text, nul)));
+  }
+  Walk walk;
+  const json::parser_callback_t strict = [&walk](int, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start: walk.frames.push_back({true, {}, 0}); break;
+      case json::parse_event_t::array_start: walk.frames.push_back({false, {}, 0}); break;
+      case json::parse_event_t::key: {
+        const std::string& k = parsed.get_ref<const std::string&>();
+        auto& keys = walk.frames.back().keys;
+        if (std::find(keys.begin(), keys.end(), k) != keys.end()) throw DuplicateKey{walk.path(k)};
+        keys.push_back(k);
+        break;
+      }
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        walk.frames.pop_back();
+        walk.value_done();
+        break;
+      case json::parse_event_t::value: walk.value_done(); break;
+    }
+    return true;
+  };
   try {
-    return json::parse(text.begin(), text.end());
+    return json::parse(text.begin(), text.end(), strict);
+  } catch (const DuplicateKey& d) {
+    throw InputError(fmt::format("{}: {}: duplicate key (each key may appear once in an object)", name, d.path));
   } catch (const json::parse_error& e) {
     throw InputError(parse_error_message(text, e, name));
   } catch (const json::exception& e) {  // e.g. out_of_range: number overflow parsing '1e400'
