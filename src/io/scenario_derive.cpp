@@ -232,6 +232,31 @@ std::optional<LaunchCase> declared_case(const Checker& c, const std::optional<st
                               : fmt::format("unknown case \"{}\" (did you mean \"{}\"?)", *name, hint));
 }
 
+// Values the user gave that the flight cannot feel: a warning each, so a
+// setting with no effect is never silent.
+void note_inert_settings(const ScenarioValues& v, Scenario& s) {
+  const Problem& p = s.problem;
+  const auto note = [&](std::string_view path, std::string_view why) {
+    s.warnings.push_back(fmt::format("{}: {}", join_path(v.prefix, path), why));
+  };
+  if (!p.has_air_forces()) {
+    bool wind = p.wind.velocity != Vec3::Zero();
+    for (const WindLayer& l : p.wind.layers) wind = wind || l.velocity != Vec3::Zero();
+    if (wind) note("wind", "has no effect without drag or spin (nothing in the scenario feels the air)");
+    if (v.atmosphere.present) note("atmosphere", "has no effect without drag or spin");
+  }
+  const bool fixed = p.solver.method == Method::rk4 || p.solver.method == Method::euler;
+  if (fixed) {
+    for (const auto& [key, given] : {std::pair{"rtol", v.solver.rtol.has_value()}, {"atol", v.solver.atol.has_value()},
+                                     {"min_step", v.solver.min_step.has_value()},
+                                     {"initial_step", v.solver.initial_step.has_value()}}) {
+      if (given) note(fmt::format("solver.{}", key), "only used by the adaptive methods (dopri5, dop853)");
+    }
+  } else if (v.solver.dt) {
+    note("solver.dt", "only used by the fixed-step methods (rk4, euler)");
+  }
+}
+
 }  // namespace
 
 Scenario derive(const ScenarioValues& v) {
@@ -265,6 +290,8 @@ Scenario derive(const ScenarioValues& v) {
     s.interval = v.output_interval.value_or(0.0);
     c.positive("output.interval", s.interval, Dim::time);
   }
+
+  note_inert_settings(v, s);
 
   // Limits the user left out follow from the problem (traj/flight_time.hpp).
   s.explicit_max_time = v.solver.max_time.has_value();

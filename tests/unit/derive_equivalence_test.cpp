@@ -182,3 +182,26 @@ TEST(DeriveEquivalenceTest, EveryShippedScenarioEveryPath) {
 
 }  // namespace
 }  // namespace traj::io
+
+namespace traj::io {
+namespace {
+
+std::vector<std::string> warnings_of(const std::string& text) {
+  return parse_scenarios(text, SourceInfo{"w.json", ""}, {}).at(0).warnings;
+}
+
+TEST(DeriveTest, SettingsThatCannotActWarn) {
+  const auto w = warnings_of(R"({"launch":{"speed":10},"wind":[3,0,0],"atmosphere":{"density":1.0}})");
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_EQ(w[0], "wind: has no effect without drag or spin (nothing in the scenario feels the air)");
+  EXPECT_EQ(w[1], "atmosphere: has no effect without drag or spin");
+  const auto f = warnings_of(R"({"launch":{"speed":10},"solver":{"method":"rk4","rtol":1e-6}})");
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0], "solver.rtol: only used by the adaptive methods (dopri5, dop853)");
+  // With drag the same wind acts: no warning.
+  EXPECT_TRUE(warnings_of(R"({"launch":{"speed":10},"body":{"mass":1,"diameter":0.1},"drag":{"cd":0.5},"wind":[3,0,0]})")
+                  .empty());
+}
+
+}  // namespace
+}  // namespace traj::io

@@ -27,6 +27,9 @@ struct Scenario {
   bool force_numeric = false;   // solver.numeric: integrate even in vacuum
   bool explicit_max_time = false;   // solver.max_time given (else it follows from the problem)
   bool explicit_max_steps = false;  // solver.max_steps given
+  // Settings that cannot act in this scenario ("wind: has no effect without
+  // drag or spin"), one line each without the source; the CLI prints them.
+  std::vector<std::string> warnings;
   std::string source;           // file name, "-" for stdin, or "--set"
   std::size_t index = 0;        // position in its file's batch
   // What the user wrote (typed, SI), from which `problem` was derived; what
