@@ -1,6 +1,10 @@
 traj_require(GTest libgtest-dev)
 include(GoogleTest)
 
+# The material beside the checkout (README "shared/"): real motors, drag tables.
+# A git worktree elsewhere than beside it points here with -DTRAJ_SHARED_DIR=.
+set(TRAJ_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ directory (motors, drag tables)")
+
 # One test executable per area (libjxl style); private headers visible to tests only.
 # traj_test(name [TIMEOUT seconds] sources...): TIMEOUT per test case, default 300 s.
 function(traj_test name)
@@ -15,7 +19,7 @@ function(traj_test name)
   target_compile_definitions(${name} PRIVATE
     TRAJ_EXE="$<TARGET_FILE:traj>"
     TRAJ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    TRAJ_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+    TRAJ_SHARED_DIR="${TRAJ_SHARED_DIR}")
   traj_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${arg_TIMEOUT})
 endfunction()
