@@ -4,16 +4,16 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 traj=${1:-build/traj}
-# The seed's Figure 6-10: the Cannon2 shot without drag and with linear drag.
+# The book's Figure 6-10: the Cannon2 shot without drag and with linear drag.
 "$traj" plot scenarios/fig6-10_cannon.json \
   --title "Figure 6-10: cannon trajectories with and without drag" -o docs/fig6-10.svg
-# The seed's Figure 6-11: vy of a linear-drag fall from rest tends to -m g / k = -107.25 ft/s.
+# The book's Figure 6-11: vy of a linear-drag fall from rest tends to -m g / k = -107.25 ft/s.
 "$traj" plot scenarios/fig6-11_terminal.json --x t --y vy \
   --title "Figure 6-11: terminal velocity (m = 100 slug, k = 30 slug/s, g = 32.174 ft/s^2)" -o docs/fig6-11.svg
 # Top view: the same shots in a 10 ft/s crosswind (+z); only drag couples them to the air.
 "$traj" plot scenarios/fig6-10_cannon.json --view top --set "wind.velocity=[0,0,10]" \
   --title "Top view: drift in a 10 ft/s crosswind" -o docs/drift-top.svg
-# The seed's Figure 6-13: the Magnus sample, the same throw with bottom spin, none and topspin (no drag).
+# The book's Figure 6-13: the Magnus sample, the same throw with bottom spin, none and topspin (no drag).
 "$traj" plot scenarios/magnus_sample.json \
   --title "Figure 6-13: Magnus effect, +600 rpm (bottom spin), 0, -600 rpm (topspin)" -o docs/fig6-13.svg
 echo "wrote docs/fig6-10.svg docs/fig6-11.svg docs/fig6-13.svg docs/drift-top.svg"

@@ -97,7 +97,7 @@ MagnusForce::MagnusForce(const Problem& p)
       owns_drag(magnus_owns_drag(p)) {
   const double r = radius;
   if (std::holds_alternative<KuttaSphereLift>(spin.model)) {
-    // The seed's F_L = (2 pi^2 rho v r^4 omega) / (2 r) = pi^2 rho r^3 omega v.
+    // The book's F_L = (2 pi^2 rho v r^4 omega) / (2 r) = pi^2 rho r^3 omega v.
     kutta = kPi * kPi * r * r * r;
   } else if (std::holds_alternative<KuttaCylinderLift>(spin.model)) {
     kutta = 2.0 * kPi * p.body.length * r * r;  // F_L = 2 pi rho L v r^2 omega

@@ -98,41 +98,4 @@ Summary VacuumFlight::run(double interval, const SampleSink& sink) const {
   return s;
 }
 
-namespace seed {
-namespace table_6_1 {
-double x(double v0, double phi, double t) { return (v0 * std::cos(phi)) * t; }
-double y(double v0, double phi, double g, double t) { return (v0 * std::sin(phi)) * t - (g * t * t) / 2; }
-double vx(double v0, double phi) { return v0 * std::cos(phi); }
-double vy(double v0, double phi, double g, double t) { return v0 * std::sin(phi) - g * t; }
-double v(double v0, double phi, double g, double t) {
-  return std::sqrt(v0 * v0 - 2 * g * t * v0 * std::sin(phi) + g * g * t * t);
-}
-double h(double v0, double phi, double g) { return (v0 * v0 * std::sin(phi) * std::sin(phi)) / (2 * g); }
-double R(double v0, double phi, double T) { return v0 * T * std::cos(phi); }
-double T(double v0, double phi, double g) { return (2 * v0 * std::sin(phi)) / g; }
-}  // namespace table_6_1
-namespace table_6_2 {
-double h(double v0, double phi, double g) { return table_6_1::h(v0, phi, g); }
-double T(double v0, double phi, double g, double b) {
-  return (v0 * std::sin(phi)) / g + std::sqrt((2 * (h(v0, phi, g) - b)) / g);
-}
-}  // namespace table_6_2
-namespace table_6_3 {
-double h(double v0, double phi, double g, double b) { return b + table_6_1::h(v0, phi, g); }
-double T(double v0, double phi, double g, double b) {
-  return (v0 * std::sin(phi)) / g + std::sqrt((2 * h(v0, phi, g, b)) / g);
-}
-}  // namespace table_6_3
-namespace table_6_4 {
-double x(double v0, double t) { return v0 * t; }
-double y(double h, double g, double t) { return h - (g * t * t) / 2; }
-double vx(double v0) { return v0; }
-double vy(double g, double t) { return -g * t; }
-double v(double v0, double g, double t) { return std::sqrt(v0 * v0 + g * g * t * t); }
-double h(double g, double t) { return (g * t * t) / 2; }
-double R(double v0, double T) { return v0 * T; }
-double T(double h, double g) { return std::sqrt((2 * h) / g); }
-}  // namespace table_6_4
-}  // namespace seed
-
 }  // namespace traj

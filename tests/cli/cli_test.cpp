@@ -101,7 +101,7 @@ TEST(CliTest, WriteErrorIsExit3) {
   EXPECT_NE(r.err.find("/nonexistent-dir/x.csv"), std::string::npos) << r.err;
 }
 
-// The seed's four cases, as shipped, print the values of Tables 6-1..6-4.
+// The book's four cases, as shipped, print the values of Tables 6-1..6-4.
 TEST(CliTest, ShippedScenariosGiveTableValues) {
   struct Expect {
     const char* file;

@@ -1,4 +1,4 @@
-// The integrator against the closed form on the seed's four launch cases.
+// The integrator against the closed form on the book's four launch cases.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -15,7 +15,7 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// Linear drag F = -k v: the closed form of the seed's Cannon2 model.
+// Linear drag F = -k v: the closed form of the book's Cannon2 model.
 struct LinearDragExact {
   double m, k, g;
   Vec3 r0, v0;
@@ -26,7 +26,7 @@ struct LinearDragExact {
                 r0.z() + tau * v0.z() * (1 - e(t)));
   }
   Vec3 velocity(double t) const {
-    // The seed's vy2 = (1/k) e^(-k t/m) (k vy1 + m g) - m g / k.
+    // The book's vy2 = (1/k) e^(-k t/m) (k vy1 + m g) - m g / k.
     return Vec3(v0.x() * e(t), (1 / k) * e(t) * (k * v0.y() + m * g) - m * g / k, v0.z() * e(t));
   }
   double impact_time() const {  // y(t) = 0, descending, by Brent on the exact y(t)
@@ -126,7 +126,7 @@ TEST(TerminalVelocityTest, Figure611LinearDrag) {
   const Summary s = integrate(p, 0.0, nullptr);
   ASSERT_TRUE(s.terminal_velocity.has_value());
   EXPECT_NEAR(*s.terminal_velocity, 107.24666666666667, 1e-10);
-  EXPECT_NEAR(s.impact.x[4], -107.25, 0.005);  // the seed prints -107.25
+  EXPECT_NEAR(s.impact.x[4], -107.25, 0.005);  // the book prints -107.25
   const LinearDragExact ex{100, 30, 32.174, p.launch.position, Vec3::Zero()};
   EXPECT_NEAR(s.impact.x[4], ex.velocity(40).y(), 1e-8);
 }
@@ -154,7 +154,7 @@ TEST(TerminalVelocityTest, Table65) {
     // The table prints whole mph; its raindrop row (20.58 mph) is truncated rather than rounded.
     constexpr double kPrintedMph = 0.6;
     EXPECT_NEAR(mph, r.mph, kPrintedMph) << r.object;
-    // The seed's formula, in English units.
+    // The book's formula, in English units.
     const double ft_s = std::sqrt(2 * r.weight_lb / (0.5 * 0.00237 * r.area_ft2));
     EXPECT_NEAR(terminal_velocity(in) / kFt, ft_s, 1e-9 * ft_s) << r.object;
   }

@@ -1,4 +1,4 @@
-// Rockets and variable mass against closed forms: the seed's constant-burn
+// Rockets and variable mass against closed forms: the book's constant-burn
 // rocket (rocket equation), thrust curves (rocket equation with the
 // effective exhaust speed), the pad and the rail, and mass gathered or shed
 // at zero absolute velocity.
@@ -19,7 +19,7 @@ constexpr double kTimeTol = 1e-9;   // s, event times
 constexpr double kG = 9.8;          // m/s^2
 constexpr double kDenseAcrossSwitch = 1e-6;  // relative, dense output inside a step with a discontinuity
 
-// The seed's rocket: m0 = dry + propellant, burn rate m', exhaust speed u, straight up.
+// The book's rocket: m0 = dry + propellant, burn rate m', exhaust speed u, straight up.
 Problem constant_burn(double dry, double prop, double rate, double u, double angle_deg = 90.0) {
   Problem p;
   p.gravity = kG;
@@ -140,7 +140,7 @@ TEST(RocketTest, InfiniteThrustEndsNonFiniteNotHang) {
 }
 
 TEST(RocketTest, RailGuidesAlongLaunchDirection) {
-  // On a rail inclined at theta the rocket moves along it: the seed's rocket with g sin(theta).
+  // On a rail inclined at theta the rocket moves along it: the book's rocket with g sin(theta).
   const double m0 = 100, rate = 2, u = 2000, theta_deg = 60, L = 50;
   const double theta = theta_deg * std::numbers::pi / 180, gs = kG * std::sin(theta);
   Problem p = constant_burn(60, 40, rate, u, theta_deg);

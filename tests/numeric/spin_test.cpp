@@ -67,7 +67,7 @@ TEST_P(SpinFlightTest, BackspinLengthensTopspinShortens) {
 
 TEST_P(SpinFlightTest, MagnusDoesNoWorkWithoutDrag) {
   // Lift is perpendicular to the velocity: the same-level impact speed equals
-  // the launch speed (as in the seed's Figure 6-13 sample, which has no drag).
+  // the launch speed (as in the book's Figure 6-13 sample, which has no drag).
   Problem p = golf(model_of(GetParam()), 2000, Vec3(0.2, -0.3, 1.0), false);
   const Summary s = run(p);
   ASSERT_EQ(s.status, Status::impact);

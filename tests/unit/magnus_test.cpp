@@ -54,21 +54,21 @@ Vec3 force(const Problem& p, const ForceInputs& in, Diagnostics* d = nullptr) {
   return sum.force;
 }
 
-TEST(MagnusTest, KuttaSphereMatchesSeedFormula) {
-  // The seed's F_L = (2 pi^2 rho v r^4 omega) / (2 r), r = 0.05 m, rho = 1.225,
+TEST(MagnusTest, KuttaSphereMatchesBookFormula) {
+  // The book's F_L = (2 pi^2 rho v r^4 omega) / (2 r), r = 0.05 m, rho = 1.225,
   // omega = 100 rad/s, v = 30 m/s: pi^2 * 1.225 * 0.05^3 * 100 * 30 = 4.533849521750425 N.
   const Problem p = ball(KuttaSphereLift{}, 100.0);
   const Vec3 f = force(p, flow(Vec3(30, 0, 0)));
   EXPECT_NEAR(f.y(), 4.533849521750425, 4.533849521750425 * kForceRel);
   EXPECT_NEAR(f.x(), 0.0, kOrthoAbs);
   EXPECT_NEAR(f.z(), 0.0, kOrthoAbs);
-  // The seed's formula, as printed, against the implementation (not the sample
+  // The book's formula, as printed, against the implementation (not the sample
   // program's PI * RHO * RHO * r^3 * omega).
   const double r = 0.05, rho = 1.225, v = 30.0, w = 100.0;
   EXPECT_NEAR(f.y(), 2 * kPi * kPi * rho * v * std::pow(r, 4) * w / (2 * r), 4.53 * kForceRel);
 }
 
-TEST(MagnusTest, KuttaCylinderMatchesSeedFormula) {
+TEST(MagnusTest, KuttaCylinderMatchesBookFormula) {
   // F_L = 2 pi rho L v r^2 omega: L = 0.3 m, r = 0.025 m, rho = 1.2, v = 8 m/s,
   // omega = 10 rps = 20 pi rad/s: 0.7106115168784339 N.
   Problem p = ball(KuttaCylinderLift{}, 20.0 * kPi, Vec3::UnitZ(), 0.025);

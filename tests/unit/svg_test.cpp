@@ -196,7 +196,7 @@ TEST(TrajectorySeriesTest, MarkersAtApexAndImpactInScenarioUnits) {
   const PlotSeries s =
       trajectory_series(sc, sum, rows, *find_trajectory_column("x"), *find_trajectory_column("y"), sc.units);
   ASSERT_TRUE(s.impact && s.apex);
-  EXPECT_NEAR(s.impact->x, 970.91667939, kFtTol);  // the seed's Table 6-1 range, ft
+  EXPECT_NEAR(s.impact->x, 970.91667939, kFtTol);  // the book's Table 6-1 range, ft
   EXPECT_NEAR(s.impact->y, 0.0, kFtTol);
   EXPECT_NEAR(s.apex->y, from_si(sum.apex.x[1], Dim::length, UnitSystem::english), kFtTol);
   EXPECT_NEAR(s.points.back().x, s.impact->x, kFtTol);

@@ -1,12 +1,13 @@
-// The seed's Tables 6-1 to 6-4 against hand-computed values (both unit
+// The book's Tables 6-1 to 6-4 against hand-computed values (both unit
 // systems), the generalised closed form against the tables, and the six
-// properties of projectile motion the seed lists, over random launches.
+// properties of projectile motion the book lists, over random launches.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 #include <random>
 
+#include "book_formulas.hpp"
 #include "traj/vacuum.hpp"
 
 namespace traj {
@@ -15,10 +16,10 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kRel = 1e-12;  // relative tolerance for closed-form identities
 
-namespace t1 = seed::table_6_1;
-namespace t2 = seed::table_6_2;
-namespace t3 = seed::table_6_3;
-namespace t4 = seed::table_6_4;
+namespace t1 = book::table_6_1;
+namespace t2 = book::table_6_2;
+namespace t3 = book::table_6_3;
+namespace t4 = book::table_6_4;
 
 Problem launch(double v0, double phi_deg, double g, double y0 = 0.0, double yt = 0.0, double azimuth_deg = 0.0) {
   Problem p;
@@ -143,7 +144,7 @@ TEST(VacuumFlightTest, TargetAboveApexIsUnreachable) {
   EXPECT_THROW(VacuumFlight(launch(10, -10, 9.8, 0, 1)), Unreachable);  // aimed down at a higher plane
 }
 
-// The seed's six statements about projectile motion, over random launches.
+// The book's six statements about projectile motion, over random launches.
 class VacuumPropertyTest : public ::testing::Test {
  protected:
   std::mt19937_64 rng{20261212};

@@ -10,7 +10,7 @@
 
 namespace traj {
 
-// F = -k * v_rel (the seed's Cannon2 model).
+// F = -k * v_rel (the book's Cannon2 model).
 struct LinearDrag {
   double k = 0.0;  // kg/s, > 0
 };

@@ -4,8 +4,8 @@
 // spin about the direction of travel (a "gyro" spin) gives no lift.
 //
 // Models (see README "Spin (Magnus lift)"):
-//   kutta_sphere    F = pi^2 rho r^3 (omega x v)          the seed's (2 pi^2 rho v r^4 w)/(2r)
-//   kutta_cylinder  F = 2 pi rho L r^2 (omega x v)        the seed's 2 pi rho L v r^2 w
+//   kutta_sphere    F = pi^2 rho r^3 (omega x v)          the book's (2 pi^2 rho v r^4 w)/(2r)
+//   kutta_cylinder  F = 2 pi rho L r^2 (omega x v)        the book's 2 pi rho L v r^2 w
 //   cl              F = 1/2 rho v^2 A C_L (w^ x v^)       C_L constant
 //   nathan, sawicki, ferguson: as cl with C_L(S), S = r |omega| / |v_rel|;
 //   nathan and ferguson also give C_D, which then replaces drag.cd.

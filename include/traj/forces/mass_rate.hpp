@@ -1,5 +1,5 @@
 #pragma once
-// Mass taken in or expelled with zero absolute velocity (the seed's
+// Mass taken in or expelled with zero absolute velocity (the book's
 // "Variable Mass", first case, e.g. a drop gathering still mist or a body
 // shedding mass that is left at rest): sum F = d(mv)/dt, so
 //   m dv/dt = sum F - (dm/dt) v.

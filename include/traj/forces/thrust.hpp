@@ -1,10 +1,10 @@
 #pragma once
-// Rocket thrust and the propellant it burns (the seed's "Variable Mass",
+// Rocket thrust and the propellant it burns (the book's "Variable Mass",
 // second case: mass expelled at a relative velocity u). The equation of
 // motion is m dv/dt = sum F + T, with the thrust T = -(dm/dt) u along the
 // flight path and m the current mass (the integrated state's seventh
 // component). Two motors:
-//   ConstantBurn: the seed's constant burn rate m' and exhaust speed u,
+//   ConstantBurn: the book's constant burn rate m' and exhaust speed u,
 //                 T = m' u, m = m0 - m' t until the burn time.
 //   ThrustCurve:  a measured curve T(t) (RASP .eng / RockSim .rse), linear
 //                 between points; propellant falls in proportion to the

@@ -1,5 +1,5 @@
 #pragma once
-// Explicit (forward) Euler, fixed step: first order, the seed's samples' method.
+// Explicit (forward) Euler, fixed step: first order, the book's samples' method.
 #include "traj/vec.hpp"
 
 namespace traj {

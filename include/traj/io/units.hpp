@@ -1,6 +1,6 @@
 #pragma once
 // Units at the edges: bare numbers in a scenario are in its unit system
-// (SI or English, as the seed uses both); strings carry an explicit unit.
+// (SI or English, as the book uses both); strings carry an explicit unit.
 // Everything becomes SI here, once, and is converted back only for output.
 #include <string>
 #include <string_view>
