@@ -397,6 +397,10 @@ Summary integrate(const Problem& p, double interval, const SampleSink& sink) {
     case Method::euler: s = integrate_fixed<Euler>(p, sys, tr); break;
   }
   s.terminal_velocity = terminal_for(p);
+  if (p.spin) {
+    s.launch_spin_factor = launch_spin_factor(p);
+    if (magnus_owns_drag(p)) s.cd_model = lift_model_name(p.spin->model);
+  }
   return s;
 }
 

@@ -7,8 +7,6 @@
 
 #include <fmt/format.h>
 
-#include "traj/force_model.hpp"
-
 namespace traj::io {
 
 namespace {
@@ -85,10 +83,10 @@ void state_fields(JsonObject& o, const Conv& c, const StateVec& x) {
 }
 
 // Spin: the lift model, S at launch, and which model's C_D is in use when it replaces drag.cd.
-void spin_fields(JsonObject& o, const Problem& p) {
+void spin_fields(JsonObject& o, const Problem& p, const Summary& sum) {
   o.string("spin_model", lift_model_name(p.spin->model));
-  o.number("spin_factor", launch_spin_factor(p));
-  if (magnus_owns_drag(p)) o.string("cd_model", lift_model_name(p.spin->model));
+  o.number("spin_factor", sum.launch_spin_factor.value_or(NAN));
+  if (sum.cd_model) o.string("cd_model", *sum.cd_model);
 }
 
 // liftoff_time, burnout {time, speed, altitude, mass}, rail_exit {time, speed}, total_impulse, propellant_mass.
@@ -147,7 +145,7 @@ void summary_object(std::string& out, const Scenario& s, const Summary& sum) {
   o.integer("steps", sum.steps);
   o.integer("rhs_evals", sum.rhs_evals);
   if (sum.terminal_velocity) o.number("terminal_velocity", c.spd(*sum.terminal_velocity));
-  if (s.problem.spin) spin_fields(o, s.problem);
+  if (s.problem.spin) spin_fields(o, s.problem, sum);
   if (sum.rocket) rocket_fields(out, o, c, *sum.rocket);
   o.close();
 }
@@ -264,7 +262,7 @@ void append_summary_csv(std::string& out, const Scenario& s, const Summary& sum)
   fmt::format_to(std::back_inserter(out), ",{},{},", sum.steps, sum.rhs_evals);
   if (sum.terminal_velocity) num(out, c.spd(*sum.terminal_velocity), "");
   out += ',';
-  if (s.problem.spin) num(out, launch_spin_factor(s.problem), "");
+  if (sum.launch_spin_factor) num(out, *sum.launch_spin_factor, "");
   out += ',';
   if (sum.solver == "numeric") num(out, c.acc(sum.max_acceleration), "");
   // Rocket fields (empty without a rocket, or when the run ended before the event).

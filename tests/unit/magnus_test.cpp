@@ -215,6 +215,28 @@ TEST(MagnusTest, ScenarioSpinUnits) {
   EXPECT_NEAR(launch_spin_factor(parse(R"({"rate":400})").problem), 0.037 * 400 / 40, 1e-15);
 }
 
+// The core reports S at launch and the C_D model in its summary, so writers compute no physics.
+TEST(MagnusTest, SummaryCarriesLaunchSpinFactorAndCdModel) {
+  const io::Scenario s = parse(R"({"rate":400})");
+  const Summary sum = solve(s.problem, {}, nullptr);
+  ASSERT_TRUE(sum.launch_spin_factor);
+  EXPECT_NEAR(*sum.launch_spin_factor, 0.037 * 400 / 40, 1e-15);
+  EXPECT_FALSE(sum.cd_model);  // no drag: nothing replaces drag.cd
+  io::Scenario n = parse(R"({"rate":400,"model":"nathan"})");
+  n.problem.drag = DragDef{QuadraticDrag{ConstantCd{0.35}}};
+  n.problem.body.area = 0.0043;
+  const Summary sn = solve(n.problem, {}, nullptr);
+  ASSERT_TRUE(sn.cd_model);
+  EXPECT_EQ(*sn.cd_model, "nathan");
+  EXPECT_FALSE(sn.terminal_velocity);  // C_D follows the spin: no single terminal speed
+  n.problem.spin->use_model_cd = false;
+  EXPECT_FALSE(solve(n.problem, {}, nullptr).cd_model);
+  EXPECT_FALSE(solve(parse(R"({"rate":400})").problem, {}, nullptr).terminal_velocity);
+  Problem plain = s.problem;
+  plain.spin.reset();
+  EXPECT_FALSE(solve(plain, {}, nullptr).launch_spin_factor);
+}
+
 TEST(MagnusTest, ScenarioRejectsBadSpin) {
   EXPECT_THROW(parse(R"({"rate":10,"axis":[0,0,0]})"), io::InputError);
   EXPECT_THROW(parse(R"({"rate":10,"model":"kutta_cylinder"})"), io::InputError);
