@@ -5,7 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "traj/events.hpp"
+#include "events.hpp"
 #include "traj/solve.hpp"
 #include "traj/vacuum.hpp"
 

@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "traj/events.hpp"
-#include "traj/force_model.hpp"
-#include "traj/integrators/dop853.hpp"
-#include "traj/integrators/dopri5.hpp"
-#include "traj/integrators/euler.hpp"
-#include "traj/integrators/rk4.hpp"
-#include "traj/integrators/step_control.hpp"
+#include "events.hpp"
+#include "force_model.hpp"
+#include "integrators/dop853.hpp"
+#include "integrators/dopri5.hpp"
+#include "integrators/euler.hpp"
+#include "integrators/rk4.hpp"
+#include "integrators/step_control.hpp"
 #include "traj/terminal.hpp"
 #include "traj/vacuum.hpp"
 

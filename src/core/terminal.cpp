@@ -2,7 +2,8 @@
 
 #include <cmath>
 
-#include "traj/events.hpp"
+#include "events.hpp"
+#include "forces/drag.hpp"
 
 namespace traj {
 

@@ -7,9 +7,9 @@
 #include <numbers>
 #include <vector>
 
-#include "traj/events.hpp"
-#include "traj/integrators/dop853.hpp"
-#include "traj/integrators/dopri5.hpp"
+#include "events.hpp"
+#include "integrators/dop853.hpp"
+#include "integrators/dopri5.hpp"
 #include "traj/solve.hpp"
 #include "traj/vacuum.hpp"
 

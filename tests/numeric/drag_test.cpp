@@ -6,7 +6,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "traj/events.hpp"
+#include "events.hpp"
+#include "forces/drag.hpp"
 #include "traj/solve.hpp"
 #include "traj/terminal.hpp"
 

@@ -7,7 +7,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "traj/events.hpp"
+#include "events.hpp"
+#include "forces/thrust.hpp"
 #include "traj/io/motor.hpp"
 #include "traj/solve.hpp"
 

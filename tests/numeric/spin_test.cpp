@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "traj/force_model.hpp"
+#include "force_model.hpp"
 #include "traj/solve.hpp"
 
 namespace traj {

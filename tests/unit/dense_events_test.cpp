@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "traj/events.hpp"
-#include "traj/integrators/dense.hpp"
+#include "events.hpp"
+#include "integrators/dense.hpp"
 
 namespace traj {
 namespace {

@@ -9,7 +9,7 @@
 
 #include <Eigen/Geometry>
 
-#include "traj/force_model.hpp"
+#include "force_model.hpp"
 #include "traj/io/error.hpp"
 #include "traj/io/scenario.hpp"
 #include "traj/solve.hpp"

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "traj/force_model.hpp"
+#include "force_model.hpp"
 
 namespace traj {
 namespace {

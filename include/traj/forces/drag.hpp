@@ -44,9 +44,6 @@ struct TableCd {
 
 using CdModel = std::variant<ConstantCd, SmoothSphereCd, TableCd>;
 
-double cd_at(const CdModel& model, double re);
-bool cd_depends_on_re(const CdModel& model);
-
 struct QuadraticDrag {
   CdModel cd;
 };
@@ -54,8 +51,5 @@ struct QuadraticDrag {
 struct DragDef {
   std::variant<LinearDrag, QuadraticDrag> model;
 };
-
-// Reynolds number Re = v L / nu. Guarded to stay finite for v -> 0.
-double reynolds(double speed, double length, double kinematic_viscosity);
 
 }  // namespace traj

@@ -46,15 +46,4 @@ struct SpinDef {
 std::string_view lift_model_name(const LiftModel& m);  // "kutta_sphere", "nathan", ...
 bool lift_model_has_cd(const LiftModel& m);             // nathan, ferguson
 
-// Spin factor S = r |omega| / v (0 when v = 0 and omega = 0; +inf when only v = 0).
-double spin_factor(double radius, double omega, double speed);
-
-// C_L(S) of the coefficient models (cl, nathan, sawicki, ferguson); S >= 0.
-double lift_coefficient(const LiftModel& m, double s);
-// C_D of the models that have a fit (nathan: from the spin in rad/s; ferguson: from S).
-double spin_drag_coefficient(const LiftModel& m, double s, double omega);
-
-// Spin rate (rad/s) at time t (s) after launch.
-double spin_rate_at(const SpinDef& spin, double t);
-
 }  // namespace traj

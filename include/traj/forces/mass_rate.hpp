@@ -14,12 +14,4 @@ struct MassRateDef {
   double duration = 0.0;  // s, > 0; the mass stays constant afterwards
 };
 
-struct ForceInputs;
-struct ForceSum;
-struct Diagnostics;
-struct MassRateForce {
-  MassRateDef def;
-  void apply(const ForceInputs& in, ForceSum& sum, Diagnostics* diag) const;
-};
-
 }  // namespace traj

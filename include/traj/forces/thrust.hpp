@@ -10,8 +10,8 @@
 //                 between points; propellant falls in proportion to the
 //                 impulse delivered (OpenRocket/RocketPy convention), i.e. a
 //                 constant effective exhaust speed u_eff = I_total / m_prop.
-// The launch guide holds the rocket on the pad until thrust exceeds weight
-// (optional) and constrains it to the launch direction along a rail.
+// The definitions only; the thrust model and the launch guide (the pad and
+// the rail) are the core's (src/core/forces/thrust.hpp).
 #include <limits>
 #include <string>
 #include <variant>
@@ -63,35 +63,6 @@ struct RocketDef {
 
 double burn_time(const Motor& m);      // s
 double total_impulse(const Motor& m);  // N s
-// Propellant burned by time t (kg).
-double propellant_burned(const RocketDef& r, double t);
-
-// The first time the rocket can leave the pad: thrust > m(t) g d_y (the weight
-// component along the launch direction). 0 when it can at ignition, infinity
-// when it never can before burnout. Needs the launch mass m0 (kg).
-double liftoff_time(const RocketDef& r, double m0, double gravity, const Vec3& direction);
-
-// Thrust along the velocity while it has a forward component (v . d > 0),
-// else (at rest, or falling back before the thrust builds) along the launch
-// direction d; mass falls at the burn rate.
-struct ForceInputs;
-struct ForceSum;
-struct Diagnostics;
-struct ThrustForce {
-  RocketDef def;
-  Vec3 direction;  // unit launch direction
-  void apply(const ForceInputs& in, ForceSum& sum, Diagnostics* diag) const;
-};
-
-// The pad and the rail, applied to dx/dt after all forces are summed.
-struct LaunchGuide {
-  Vec3 origin = Vec3::Zero();  // m, launch point
-  Vec3 direction = Vec3::UnitY();
-  double rail_length = 0.0;    // m
-  double liftoff = 0.0;        // s, held (dx/dt = 0 for position and velocity) before this
-  bool on_rail(const Vec3& r) const { return (r - origin).dot(direction) < rail_length; }
-  void constrain(double t, const Vec3& r, Vec3& accel, Vec3& vel_rate) const;
-};
 
 inline constexpr double kNever = std::numeric_limits<double>::infinity();
 

@@ -1,4 +1,4 @@
-#include "traj/forces/magnus.hpp"
+#include "forces/magnus.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include <Eigen/Geometry>
 
-#include "traj/force_model.hpp"
+#include "forces/drag.hpp"
 
 namespace traj {
 

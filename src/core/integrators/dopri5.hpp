@@ -2,8 +2,8 @@
 // Dormand-Prince 5(4) (Dormand & Prince 1980; Hairer, Norsett & Wanner,
 // Solving ODEs I, II.5): seven stages, first-same-as-last, error estimate of
 // order 4, and a fourth-order continuous extension for dense output.
-#include "traj/integrators/dense.hpp"
-#include "traj/integrators/step_control.hpp"
+#include "integrators/dense.hpp"
+#include "integrators/step_control.hpp"
 #include "traj/vec.hpp"
 
 namespace traj {

@@ -1,19 +1,12 @@
+#include "force_model.hpp"
+
 #include <algorithm>
 #include <cmath>
 
-#include "traj/force_model.hpp"
-
 namespace traj {
 
-Vec3 WindDef::at(double altitude) const {
-  Vec3 w = velocity;
-  for (const WindLayer& layer : layers) {
-    if (altitude < layer.altitude) break;
-    w = layer.velocity;
-  }
-  return w;
-}
-
+// In this file rather than forces/drag.cpp so that eval_general's flatten
+// inlines it into the one pass (drag is the force of most trajectories).
 DragForce::DragForce(const DragDef& def, double area, double diameter)
     : def_(def), half_area_(0.5 * area), diameter_(diameter) {
   if (const auto* lin = std::get_if<LinearDrag>(&def_.model)) {

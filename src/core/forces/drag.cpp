@@ -1,4 +1,4 @@
-#include "traj/forces/drag.hpp"
+#include "forces/drag.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -6,8 +6,8 @@
 // that hold an event or an output sample.
 #include <cmath>
 
-#include "traj/integrators/dense.hpp"
-#include "traj/integrators/step_control.hpp"
+#include "integrators/dense.hpp"
+#include "integrators/step_control.hpp"
 #include "traj/vec.hpp"
 
 namespace traj {

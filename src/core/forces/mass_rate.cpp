@@ -1,6 +1,4 @@
-#include "traj/forces/mass_rate.hpp"
-
-#include "traj/force_model.hpp"
+#include "forces/mass_rate.hpp"
 
 namespace traj {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <utility>
 
-#include "traj/integrators/dense.hpp"
+#include "integrators/dense.hpp"
 
 namespace traj {
 

@@ -1,80 +1,29 @@
 #pragma once
 // The right-hand side dx/dt = f(t, x), assembled once per problem from a
-// closed set of small force models (gravity is always on). The models receive
-// an environment snapshot; they never look up the atmosphere themselves.
+// closed set of small force models (gravity is always on): the one place that
+// visits them. The models receive an environment snapshot; they never look up
+// the atmosphere themselves. Private to the core.
 #include <cmath>
 #include <optional>
 #include <variant>
 #include <vector>
 
+#include "forces/drag.hpp"
+#include "forces/force.hpp"
+#include "forces/magnus.hpp"
+#include "forces/mass_rate.hpp"
+#include "forces/thrust.hpp"
 #include "traj/atmosphere.hpp"
-#include "traj/forces/drag.hpp"
-#include "traj/forces/mass_rate.hpp"
-#include "traj/forces/thrust.hpp"
 #include "traj/problem.hpp"
 #include "traj/result.hpp"
 #include "traj/vec.hpp"
 
 namespace traj {
 
-// Everything a force model may read at one evaluation.
-struct ForceInputs {
-  double t;          // s
-  Vec3 r;            // m
-  Vec3 v;            // m/s, inertial velocity
-  Vec3 v_rel;        // m/s, velocity relative to the air
-  double speed_rel;  // m/s, |v_rel|
-  double mass;       // kg
-  AirState air;
-  bool left = false; // evaluate the left limit at a breakpoint (e.g. thrust just before burnout)
-};
-
-// What the models add up to.
-struct ForceSum {
-  Vec3 force = Vec3::Zero();  // N
-  double mass_rate = 0.0;     // kg/s, dm/dt
-};
-
-// Drag on the air-relative velocity; derived constants fixed at construction.
-class DragForce {
- public:
-  DragForce(const DragDef& def, double area, double diameter);
-  void apply(const ForceInputs& in, ForceSum& sum, Diagnostics* diag) const;
-
- private:
-  enum class Kind { linear, constant_cd, cd_of_re };
-  DragDef def_;
-  Kind kind_;
-  double k_ = 0.0;         // kg/s (linear) or 1/2 A Cd in m^2 (constant Cd)
-  double half_area_;       // m^2, A / 2
-  double diameter_;        // m
-};
-
-// Magnus lift and, for a model with a C_D fit (magnus_owns_drag), the drag as
-// well, so C_D can follow the spin factor; DragForce is then left out.
-// Derived constants fixed at construction.
-struct MagnusForce {
-  SpinDef spin;
-  double radius = 0.0;     // m
-  double area = 0.0;       // m^2, reference area for C_L and C_D
-  double kutta = 0.0;      // m^3: pi^2 r^3 (sphere), 2 pi L r^2 (cylinder); F = rho kutta (omega x v)
-  double inv_decay = 0.0;  // 1/s, 0 = no spin decay
-  bool owns_drag = false;
-  explicit MagnusForce(const Problem& p);  // p.spin must be set
-  void apply(const ForceInputs& in, ForceSum& sum, Diagnostics* diag) const;
-};
-
-// True when the spin model's C_D fit replaces drag.cd (quadratic drag on,
-// spin.use_model_cd): the drag is then computed by MagnusForce.
-bool magnus_owns_drag(const Problem& p);
-
-// Spin factor S = r |omega0| / |v0 - wind| at launch (p.spin must be set).
-double launch_spin_factor(const Problem& p);
-
 using ForceModel = std::variant<DragForce, MagnusForce, ThrustForce, MassRateForce>;
 
 // Adds a rocket's thrust model, its breakpoints (burnout, curve points,
-// liftoff) and its launch guide (src/core/thrust.cpp).
+// liftoff) and its launch guide (src/core/forces/thrust.cpp).
 void add_rocket(const Problem& p, std::vector<ForceModel>& forces, std::vector<double>& breakpoints,
                 std::optional<LaunchGuide>& guide);
 

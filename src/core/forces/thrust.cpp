@@ -1,10 +1,10 @@
-#include "traj/forces/thrust.hpp"
+#include "forces/thrust.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "traj/events.hpp"
-#include "traj/force_model.hpp"
+#include "events.hpp"
+#include "force_model.hpp"
 
 namespace traj {
 
