@@ -53,7 +53,15 @@ if(TRAJ_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link -g)
 endif()
 
-# --- core: physics, numerics, closed forms. No JSON, no CLI. ---------------
+# Each layer has its own include root, so a layer reaches only the headers of
+# the layers below it (the layering test in tests/ checks the #include lines
+# too, since Debian puts every dependency's headers in /usr/include):
+#   include/            traj_core's public headers (traj/*.hpp)
+#   src/core/           traj_core's private headers (integrators, forces, events)
+#   src/io/include/     traj_io's public headers (traj/io/*.hpp)
+#   src/io/             traj_io's private headers
+
+# --- core: physics, numerics, closed forms. No JSON, no CLI, no fmt. -------
 file(GLOB_RECURSE TRAJ_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
 add_library(traj_core STATIC ${TRAJ_CORE_SOURCES})
 add_library(traj::core ALIAS traj_core)
@@ -65,8 +73,8 @@ traj_warnings(traj_core)
 file(GLOB_RECURSE TRAJ_IO_SOURCES CONFIGURE_DEPENDS src/io/*.cpp)
 add_library(traj_io STATIC ${TRAJ_IO_SOURCES})
 add_library(traj::io ALIAS traj_io)
-target_include_directories(traj_io PUBLIC include PRIVATE src/io)
-target_link_libraries(traj_io PUBLIC traj::core fmt::fmt PRIVATE nlohmann_json::nlohmann_json)
+target_include_directories(traj_io PUBLIC src/io/include PRIVATE src/io)
+target_link_libraries(traj_io PUBLIC traj::core PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 traj_warnings(traj_io)
 
 # --- the traj executable. The only CLI11 user. ------------------------------
@@ -74,7 +82,7 @@ file(GLOB TRAJ_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(traj ${TRAJ_CLI_SOURCES})
 target_include_directories(traj PRIVATE src/cli)
 find_package(Threads REQUIRED)
-target_link_libraries(traj PRIVATE traj::io CLI11::CLI11 Threads::Threads)
+target_link_libraries(traj PRIVATE traj::io fmt::fmt CLI11::CLI11 Threads::Threads)
 traj_warnings(traj)
 
 install(TARGETS traj RUNTIME DESTINATION bin)

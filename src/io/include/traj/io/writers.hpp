@@ -12,7 +12,7 @@
 namespace traj::io {
 
 // Which trajectory columns an output has: a set over the table of
-// include/traj/io/columns.hpp (the one list of columns, in CSV order).
+// src/io/include/traj/io/columns.hpp (the one list of columns, in CSV order).
 struct Columns {
   std::uint32_t mask = 0;  // bit i: trajectory_columns()[i]
   static Columns of(const Scenario& s);  // the columns available for s
