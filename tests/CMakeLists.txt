@@ -34,6 +34,13 @@ add_dependencies(traj_cli_tests traj)
 # The CLI tests parse traj's JSON output with an independent parser.
 target_link_libraries(traj_cli_tests PRIVATE nlohmann_json::nlohmann_json)
 
+# The layering (STYLE "The shape of the house"): no core file includes nlohmann,
+# CLI11, fmt or io; no io file includes CLI11; nothing outside the core includes
+# its private headers. A grep over the #include lines, in CMake (no other tool).
+add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DTRAJ_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                               -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.cmake)
+set_tests_properties(layering PROPERTIES TIMEOUT 60)
+
 # Every shipped scenario runs through the executable (CLI11's examples pattern).
 file(GLOB TRAJ_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.json)
 foreach(sc ${TRAJ_SCENARIOS})

@@ -1,0 +1,148 @@
+# The layering test (ctest "layering"): every #include line of the three
+# layers against the rules below. Linking alone does not keep them, since
+# Debian installs every dependency's headers in /usr/include, where any
+# target finds them.
+#   cmake -DTRAJ_SOURCE_DIR=<checkout> -P check_layering.cmake
+# Rules (a target is what is between the <> or ""):
+#   core   src/core/**, include/traj/** (not the io root): no nlohmann/, CLI/, fmt/, traj/io/
+#   public core headers include/traj/**: no core-private header (they reach consumers)
+#   io     src/io/** (with src/io/include): no CLI/, no core-private header
+#   io public headers src/io/include/**: no nlohmann/ or fmt/ (private dependencies of traj_io)
+#   cli    src/cli/**: no core-private header
+# A core-private header is a file under src/core, named relative to src/core
+# ("force_model.hpp", "integrators/dopri5.hpp") or by a relative path that
+# lands there; a name that resolves first in the including file's own layer
+# is not one. Exits non-zero and lists every violation.
+cmake_minimum_required(VERSION 3.25)
+if(NOT TRAJ_SOURCE_DIR)
+  message(FATAL_ERROR "usage: cmake -DTRAJ_SOURCE_DIR=<checkout> -P check_layering.cmake")
+endif()
+get_filename_component(root "${TRAJ_SOURCE_DIR}" REALPATH)
+set(core_private "${root}/src/core")
+set(io_root "${root}/src/io/include")
+
+set(violations 0)
+set(checked 0)
+
+# The #include targets of `file`, in `out`.
+function(include_targets file out)
+  file(STRINGS "${file}" lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"][^>\"]+[>\"]")
+  set(targets "")
+  foreach(line IN LISTS lines)
+    string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*[<\"]([^>\"]+)[>\"].*$" "\\1" t "${line}")
+    list(APPEND targets "${t}")
+  endforeach()
+  set(${out} "${targets}" PARENT_SCOPE)
+endfunction()
+
+function(violation file target why)
+  file(RELATIVE_PATH rel "${root}" "${file}")
+  message("layering: ${rel} includes \"${target}\": ${why}")
+  math(EXPR n "${violations} + 1")
+  set(violations ${n} PARENT_SCOPE)
+endfunction()
+
+# True in `out` when `target`, included from `file` whose layer searches
+# `own_roots` first, names a header under src/core.
+function(is_core_private file target own_roots out)
+  get_filename_component(dir "${file}" DIRECTORY)
+  foreach(r IN LISTS dir own_roots)
+    if(EXISTS "${r}/${target}" AND NOT IS_DIRECTORY "${r}/${target}")
+      get_filename_component(resolved "${r}/${target}" REALPATH)
+      starts_with("${resolved}" "${core_private}/" inside)
+      set(${out} ${inside} PARENT_SCOPE)
+      return()
+    endif()
+  endforeach()
+  if(EXISTS "${core_private}/${target}" AND NOT IS_DIRECTORY "${core_private}/${target}")
+    set(${out} TRUE PARENT_SCOPE)
+  else()
+    set(${out} FALSE PARENT_SCOPE)
+  endif()
+endfunction()
+
+# True in `out` when `str` begins with `prefix` (no regex: paths may hold + or .).
+function(starts_with str prefix out)
+  string(FIND "${str}" "${prefix}" at)
+  if(at EQUAL 0)
+    set(${out} TRUE PARENT_SCOPE)
+  else()
+    set(${out} FALSE PARENT_SCOPE)
+  endif()
+endfunction()
+
+set(exts hpp cpp h hh cc ipp inl)
+macro(sources_of out)
+  set(${out} "")
+  foreach(d ${ARGN})
+    foreach(e IN LISTS exts)
+      file(GLOB_RECURSE found "${d}/*.${e}")
+      list(APPEND ${out} ${found})
+    endforeach()
+  endforeach()
+endmacro()
+
+# --- core: src/core and include/traj, except the io root ----------------------
+sources_of(core_files "${root}/src/core" "${root}/include/traj")
+foreach(f IN LISTS core_files)
+  starts_with("${f}" "${root}/include/traj/io/" in_io)
+  if(in_io)
+    continue()
+  endif()
+  starts_with("${f}" "${root}/include/" public)
+  math(EXPR checked "${checked} + 1")
+  include_targets("${f}" targets)
+  foreach(t IN LISTS targets)
+    if(t MATCHES "^(nlohmann|CLI|fmt)/" OR t MATCHES "^traj/io/")
+      violation("${f}" "${t}" "the core knows nothing of JSON, the command line, fmt or io")
+    elseif(public)
+      is_core_private("${f}" "${t}" "${root}/include" private)
+      if(private)
+        violation("${f}" "${t}" "a public core header includes a private one (src/core)")
+      endif()
+    endif()
+  endforeach()
+endforeach()
+
+# --- io: src/io, its public headers included ------------------------------------
+sources_of(io_files "${root}/src/io")
+foreach(f IN LISTS io_files)
+  math(EXPR checked "${checked} + 1")
+  starts_with("${f}" "${io_root}/" io_public)
+  include_targets("${f}" targets)
+  foreach(t IN LISTS targets)
+    if(t MATCHES "^CLI/")
+      violation("${f}" "${t}" "only the traj executable (src/cli) uses CLI11")
+      continue()
+    endif()
+    if(io_public AND t MATCHES "^(nlohmann|fmt)/")
+      violation("${f}" "${t}" "nlohmann/json and fmt are private to traj_io: not in its public headers")
+      continue()
+    endif()
+    is_core_private("${f}" "${t}" "${root}/src/io;${io_root};${root}/include" private)
+    if(private)
+      violation("${f}" "${t}" "a core-private header (src/core) outside the core")
+    endif()
+  endforeach()
+endforeach()
+
+# --- cli: src/cli ----------------------------------------------------------------
+sources_of(cli_files "${root}/src/cli")
+foreach(f IN LISTS cli_files)
+  math(EXPR checked "${checked} + 1")
+  include_targets("${f}" targets)
+  foreach(t IN LISTS targets)
+    is_core_private("${f}" "${t}" "${root}/src/cli;${io_root};${root}/include" private)
+    if(private)
+      violation("${f}" "${t}" "a core-private header (src/core) outside the core")
+    endif()
+  endforeach()
+endforeach()
+
+if(checked LESS 50)
+  message(FATAL_ERROR "layering: only ${checked} files found under ${root}: wrong TRAJ_SOURCE_DIR?")
+endif()
+if(violations GREATER 0)
+  message(FATAL_ERROR "layering: ${violations} include(s) cross a layer boundary (${checked} files checked)")
+endif()
+message("layering: ${checked} files, every include within its layer")
