@@ -1,6 +1,10 @@
 traj_require(GTest libgtest-dev)
 include(GoogleTest)
 
+# The material beside the checkout (README "shared/"): real motors, drag tables.
+# A git worktree elsewhere than beside it points here with -DTRAJ_SHARED_DIR=.
+set(TRAJ_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ directory (motors, drag tables)")
+
 # One test executable per area (libjxl style); private headers visible to tests only.
 # traj_test(name [TIMEOUT seconds] sources...): TIMEOUT per test case, default 300 s.
 function(traj_test name)
@@ -9,13 +13,13 @@ function(traj_test name)
     set(arg_TIMEOUT 300)
   endif()
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE traj::io GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE traj::io fmt::fmt GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src/core ${PROJECT_SOURCE_DIR}/src/io
                                                 ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(${name} PRIVATE
     TRAJ_EXE="$<TARGET_FILE:traj>"
     TRAJ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    TRAJ_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+    TRAJ_SHARED_DIR="${TRAJ_SHARED_DIR}")
   traj_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${arg_TIMEOUT})
 endfunction()
@@ -31,6 +35,13 @@ add_dependencies(traj_cli_tests traj)
 target_link_libraries(traj_cli_tests PRIVATE nlohmann_json::nlohmann_json)
 # The derivation equivalence test walks the shipped scenarios with the same independent parser.
 target_link_libraries(traj_unit_tests PRIVATE nlohmann_json::nlohmann_json)
+
+# The layering (STYLE "The shape of the house"): no core file includes nlohmann,
+# CLI11, fmt or io; no io file includes CLI11; nothing outside the core includes
+# its private headers. A grep over the #include lines, in CMake (no other tool).
+add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DTRAJ_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                               -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.cmake)
+set_tests_properties(layering PROPERTIES TIMEOUT 60)
 
 # Every shipped scenario runs through the executable (CLI11's examples pattern).
 file(GLOB TRAJ_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.json)

@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "traj/events.hpp"
-#include "traj/force_model.hpp"
-#include "traj/integrators/dop853.hpp"
-#include "traj/integrators/dopri5.hpp"
-#include "traj/integrators/euler.hpp"
-#include "traj/integrators/rk4.hpp"
-#include "traj/integrators/step_control.hpp"
+#include "events.hpp"
+#include "force_model.hpp"
+#include "integrators/dop853.hpp"
+#include "integrators/dopri5.hpp"
+#include "integrators/euler.hpp"
+#include "integrators/rk4.hpp"
+#include "integrators/step_control.hpp"
 #include "traj/terminal.hpp"
 #include "traj/vacuum.hpp"
 
@@ -397,6 +397,10 @@ Summary integrate(const Problem& p, double interval, const SampleSink& sink) {
     case Method::euler: s = integrate_fixed<Euler>(p, sys, tr); break;
   }
   s.terminal_velocity = terminal_for(p);
+  if (p.spin) {
+    s.launch_spin_factor = launch_spin_factor(p);
+    if (magnus_owns_drag(p)) s.cd_model = lift_model_name(p.spin->model);
+  }
   return s;
 }
 

@@ -4,8 +4,8 @@
 // spin about the direction of travel (a "gyro" spin) gives no lift.
 //
 // Models (see README "Spin (Magnus lift)"):
-//   kutta_sphere    F = pi^2 rho r^3 (omega x v)          the seed's (2 pi^2 rho v r^4 w)/(2r)
-//   kutta_cylinder  F = 2 pi rho L r^2 (omega x v)        the seed's 2 pi rho L v r^2 w
+//   kutta_sphere    F = pi^2 rho r^3 (omega x v)          the book's (2 pi^2 rho v r^4 w)/(2r)
+//   kutta_cylinder  F = 2 pi rho L r^2 (omega x v)        the book's 2 pi rho L v r^2 w
 //   cl              F = 1/2 rho v^2 A C_L (w^ x v^)       C_L constant
 //   nathan, sawicki, ferguson: as cl with C_L(S), S = r |omega| / |v_rel|;
 //   nathan and ferguson also give C_D, which then replaces drag.cd.
@@ -45,16 +45,5 @@ struct SpinDef {
 
 std::string_view lift_model_name(const LiftModel& m);  // "kutta_sphere", "nathan", ...
 bool lift_model_has_cd(const LiftModel& m);             // nathan, ferguson
-
-// Spin factor S = r |omega| / v (0 when v = 0 and omega = 0; +inf when only v = 0).
-double spin_factor(double radius, double omega, double speed);
-
-// C_L(S) of the coefficient models (cl, nathan, sawicki, ferguson); S >= 0.
-double lift_coefficient(const LiftModel& m, double s);
-// C_D of the models that have a fit (nathan: from the spin in rad/s; ferguson: from S).
-double spin_drag_coefficient(const LiftModel& m, double s, double omega);
-
-// Spin rate (rad/s) at time t (s) after launch.
-double spin_rate_at(const SpinDef& spin, double t);
 
 }  // namespace traj
