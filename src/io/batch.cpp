@@ -139,12 +139,11 @@ void parse_document_entries(const Document& d, const std::vector<Override>& over
 }
 
 void append_error_json(std::string& out, const Document& d, const BatchEntry& e) {
-  fmt::format_to(std::back_inserter(out), "{{\"index\":{},\"source\":", e.index);
-  append_json_string(out, d.source);
-  if (d.line > 0) fmt::format_to(std::back_inserter(out), ",\"line\":{}", d.line);
-  out += ",\"status\":\"error\",\"error\":";
-  append_json_string(out, e.error);
-  out += "}\n";
+  JsonWriter j(out);
+  j.begin_object().field("index", e.index).field("source", d.source);
+  if (d.line > 0) j.field("line", d.line);
+  j.field("status", "error").field("error", e.error).end_object();
+  out += '\n';
 }
 
 void append_error_csv(std::string& out, const BatchEntry& e) {

@@ -25,27 +25,18 @@ constexpr const char* kFields[] = {"range", "drift", "apex", "time_of_flight", "
 }  // namespace
 
 void append_sample_json(std::string& out, const SampleRecord& r, const std::vector<std::string>& paths) {
-  fmt::format_to(std::back_inserter(out), "{{\"sample\":{},\"units\":", r.sample);
-  append_json_string(out, r.units);
-  for (std::size_t i = 0; i < paths.size() && i < r.values.size(); ++i) {
-    out += ',';
-    append_json_string(out, paths[i]);
-    out += ':';
-    num(out, r.values[i]);
-  }
-  out += ",\"status\":";
-  append_json_string(out, r.status);
+  JsonWriter j(out);
+  j.begin_object().field("sample", r.sample).field("units", r.units);
+  for (std::size_t i = 0; i < paths.size() && i < r.values.size(); ++i) j.field(paths[i], r.values[i]);
+  j.field("status", r.status);
   if (r.status == "error") {
-    out += ",\"error\":";
-    append_json_string(out, r.error);
+    j.field("error", r.error);
   } else {
     const double v[] = {r.range, r.drift, r.apex, r.time_of_flight, r.impact_speed, r.impact_x, r.impact_z};
-    for (std::size_t i = 0; i < std::size(v); ++i) {
-      fmt::format_to(std::back_inserter(out), ",\"{}\":", kFields[i]);
-      num(out, v[i]);
-    }
+    for (std::size_t i = 0; i < std::size(v); ++i) j.field(kFields[i], v[i]);
   }
-  out += "}\n";
+  j.end_object();
+  out += '\n';
 }
 
 std::string sample_csv_header(const std::vector<std::string>& paths) {

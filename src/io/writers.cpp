@@ -2,8 +2,11 @@
 
 #include "traj/io/columns.hpp"
 
+#include <array>
 #include <cmath>
 #include <iterator>
+#include <stdexcept>
+#include <variant>
 
 #include <fmt/format.h>
 
@@ -45,111 +48,168 @@ struct Conv {
   double force(double v) const { return from_si(v, Dim::force, u); }
 };
 
-// Writes "key":value pairs for one JSON object.
-class JsonObject {
- public:
-  explicit JsonObject(std::string& out) : out_(out) { out_ += '{'; }
-  void key(std::string_view k) {
-    if (!first_) out_ += ',';
-    first_ = false;
-    append_json_string(out_, k);
-    out_ += ':';
-  }
-  void number(std::string_view k, double v) {
-    key(k);
-    num(out_, v, "null");
-  }
-  void integer(std::string_view k, long v) {
-    key(k);
-    fmt::format_to(std::back_inserter(out_), "{}", v);
-  }
-  void string(std::string_view k, std::string_view v) {
-    key(k);
-    append_json_string(out_, v);
-  }
-  void close() { out_ += '}'; }
-
- private:
-  std::string& out_;
-  bool first_ = true;
+// The summary CSV: one row per column, so the header and the rows come from
+// the same list and cannot drift apart. A value is a number (empty when not
+// finite), an integer, a text, or empty (std::monostate: the field does not
+// apply, e.g. rocket fields without a rocket).
+struct SummaryRow {
+  const Scenario& s;
+  const Summary& sum;
+  Conv c;
+  const EventPoint* burnout() const { return sum.rocket && sum.rocket->burnout ? &*sum.rocket->burnout : nullptr; }
+};
+using CsvValue = std::variant<std::monostate, double, long, std::string_view>;
+struct SummaryColumn {
+  std::string_view name;
+  CsvValue (*value)(const SummaryRow&);
 };
 
-void state_fields(JsonObject& o, const Conv& c, const StateVec& x) {
-  o.number("x", c.len(x[0]));
-  o.number("y", c.len(x[1]));
-  o.number("z", c.len(x[2]));
-  o.number("vx", c.spd(x[3]));
-  o.number("vy", c.spd(x[4]));
-  o.number("vz", c.spd(x[5]));
-  o.number("speed", c.spd(velocity(x).norm()));
+const std::array kSummaryColumns{
+    SummaryColumn{"name", [](const SummaryRow& r) -> CsvValue { return std::string_view(r.s.name); }},
+    SummaryColumn{"status", [](const SummaryRow& r) -> CsvValue { return to_string(r.sum.status); }},
+    SummaryColumn{"solver", [](const SummaryRow& r) -> CsvValue { return std::string_view(r.sum.solver); }},
+    SummaryColumn{"units", [](const SummaryRow& r) -> CsvValue { return to_string(r.s.units); }},
+    SummaryColumn{"case", [](const SummaryRow& r) -> CsvValue { return to_string(r.s.launch_case); }},
+    SummaryColumn{"time_of_flight", [](const SummaryRow& r) -> CsvValue { return r.sum.time_of_flight; }},
+    SummaryColumn{"range", [](const SummaryRow& r) -> CsvValue { return r.c.len(r.sum.range); }},
+    SummaryColumn{"apex_time", [](const SummaryRow& r) -> CsvValue { return r.sum.apex.t; }},
+    SummaryColumn{"apex_height", [](const SummaryRow& r) -> CsvValue { return r.c.len(r.sum.apex.x[1]); }},
+    SummaryColumn{"apex_x", [](const SummaryRow& r) -> CsvValue { return r.c.len(r.sum.apex.x[0]); }},
+    SummaryColumn{"apex_z", [](const SummaryRow& r) -> CsvValue { return r.c.len(r.sum.apex.x[2]); }},
+    SummaryColumn{"impact_time", [](const SummaryRow& r) -> CsvValue { return r.sum.impact.t; }},
+    SummaryColumn{"impact_x", [](const SummaryRow& r) -> CsvValue { return r.c.len(r.sum.impact.x[0]); }},
+    SummaryColumn{"impact_y", [](const SummaryRow& r) -> CsvValue { return r.c.len(r.sum.impact.x[1]); }},
+    SummaryColumn{"impact_z", [](const SummaryRow& r) -> CsvValue { return r.c.len(r.sum.impact.x[2]); }},
+    SummaryColumn{"impact_vx", [](const SummaryRow& r) -> CsvValue { return r.c.spd(r.sum.impact.x[3]); }},
+    SummaryColumn{"impact_vy", [](const SummaryRow& r) -> CsvValue { return r.c.spd(r.sum.impact.x[4]); }},
+    SummaryColumn{"impact_vz", [](const SummaryRow& r) -> CsvValue { return r.c.spd(r.sum.impact.x[5]); }},
+    SummaryColumn{"impact_speed",
+                  [](const SummaryRow& r) -> CsvValue { return r.c.spd(velocity(r.sum.impact.x).norm()); }},
+    SummaryColumn{"impact_angle_deg",
+                  [](const SummaryRow& r) -> CsvValue { return impact_angle_deg(velocity(r.sum.impact.x)); }},
+    SummaryColumn{"max_speed", [](const SummaryRow& r) -> CsvValue { return r.c.spd(r.sum.max_speed); }},
+    SummaryColumn{"steps", [](const SummaryRow& r) -> CsvValue { return static_cast<long>(r.sum.steps); }},
+    SummaryColumn{"rhs_evals", [](const SummaryRow& r) -> CsvValue { return static_cast<long>(r.sum.rhs_evals); }},
+    SummaryColumn{"terminal_velocity",
+                  [](const SummaryRow& r) -> CsvValue {
+                    if (!r.sum.terminal_velocity) return {};
+                    return r.c.spd(*r.sum.terminal_velocity);
+                  }},
+    SummaryColumn{"spin_factor",
+                  [](const SummaryRow& r) -> CsvValue {
+                    if (!r.s.problem.spin) return {};
+                    return launch_spin_factor(r.s.problem);
+                  }},
+    SummaryColumn{"max_acceleration",
+                  [](const SummaryRow& r) -> CsvValue {
+                    if (r.sum.solver != "numeric") return {};
+                    return r.c.acc(r.sum.max_acceleration);
+                  }},
+    // Rocket fields: empty without a rocket, or when the run ended before the event.
+    SummaryColumn{"liftoff_time",
+                  [](const SummaryRow& r) -> CsvValue {
+                    if (!r.sum.rocket || !r.sum.rocket->liftoff_time) return {};
+                    return *r.sum.rocket->liftoff_time;
+                  }},
+    SummaryColumn{"burnout_time",
+                  [](const SummaryRow& r) -> CsvValue {
+                    if (!r.burnout()) return {};
+                    return r.burnout()->t;
+                  }},
+    SummaryColumn{"burnout_speed",
+                  [](const SummaryRow& r) -> CsvValue {
+                    if (!r.burnout()) return {};
+                    return r.c.spd(velocity(r.burnout()->x).norm());
+                  }},
+    SummaryColumn{"burnout_altitude",
+                  [](const SummaryRow& r) -> CsvValue {
+                    if (!r.burnout()) return {};
+                    return r.c.len(r.burnout()->x[1]);
+                  }},
+    SummaryColumn{"burnout_mass",
+                  [](const SummaryRow& r) -> CsvValue {
+                    if (!r.burnout()) return {};
+                    return r.c.mass(r.burnout()->x[6]);
+                  }},
+    SummaryColumn{"total_impulse",
+                  [](const SummaryRow& r) -> CsvValue {
+                    if (!r.sum.rocket) return {};
+                    return r.c.force(r.sum.rocket->total_impulse);
+                  }},
+};
+
+void state_fields(JsonWriter& j, const Conv& c, const StateVec& x) {
+  j.field("x", c.len(x[0]));
+  j.field("y", c.len(x[1]));
+  j.field("z", c.len(x[2]));
+  j.field("vx", c.spd(x[3]));
+  j.field("vy", c.spd(x[4]));
+  j.field("vz", c.spd(x[5]));
+  j.field("speed", c.spd(velocity(x).norm()));
 }
 
 // Spin: the lift model, S at launch, and which model's C_D is in use when it replaces drag.cd.
-void spin_fields(JsonObject& o, const Problem& p) {
-  o.string("spin_model", lift_model_name(p.spin->model));
-  o.number("spin_factor", launch_spin_factor(p));
-  if (magnus_owns_drag(p)) o.string("cd_model", lift_model_name(p.spin->model));
+void spin_fields(JsonWriter& j, const Problem& p) {
+  j.field("spin_model", lift_model_name(p.spin->model));
+  j.field("spin_factor", launch_spin_factor(p));
+  if (magnus_owns_drag(p)) j.field("cd_model", lift_model_name(p.spin->model));
 }
 
 // liftoff_time, burnout {time, speed, altitude, mass}, rail_exit {time, speed}, total_impulse, propellant_mass.
-void rocket_fields(std::string& out, JsonObject& o, const Conv& c, const RocketSummary& r) {
-  if (r.liftoff_time) o.number("liftoff_time", *r.liftoff_time);
+void rocket_fields(JsonWriter& j, const Conv& c, const RocketSummary& r) {
+  if (r.liftoff_time) j.field("liftoff_time", *r.liftoff_time);
   if (r.burnout) {
-    o.key("burnout");
-    JsonObject b(out);
-    b.number("time", r.burnout->t);
-    b.number("speed", c.spd(velocity(r.burnout->x).norm()));
-    b.number("altitude", c.len(r.burnout->x[1]));
-    b.number("x", c.len(r.burnout->x[0]));
-    b.number("mass", c.mass(r.burnout->x[6]));
-    b.close();
+    j.key("burnout").begin_object();
+    j.field("time", r.burnout->t);
+    j.field("speed", c.spd(velocity(r.burnout->x).norm()));
+    j.field("altitude", c.len(r.burnout->x[1]));
+    j.field("x", c.len(r.burnout->x[0]));
+    j.field("mass", c.mass(r.burnout->x[6]));
+    j.end_object();
   }
   if (r.rail_exit) {
-    o.key("rail_exit");
-    JsonObject e(out);
-    e.number("time", r.rail_exit->t);
-    e.number("speed", c.spd(velocity(r.rail_exit->x).norm()));
-    e.close();
+    j.key("rail_exit").begin_object();
+    j.field("time", r.rail_exit->t);
+    j.field("speed", c.spd(velocity(r.rail_exit->x).norm()));
+    j.end_object();
   }
-  o.number("total_impulse", c.force(r.total_impulse));  // N s | lb s
-  o.number("propellant_mass", c.mass(r.propellant_mass));
+  j.field("total_impulse", c.force(r.total_impulse));  // N s | lb s
+  j.field("propellant_mass", c.mass(r.propellant_mass));
 }
 
-void summary_object(std::string& out, const Scenario& s, const Summary& sum) {
+// The summary's fields, into the object `j` has open.
+void summary_fields(JsonWriter& j, const Scenario& s, const Summary& sum) {
   const Conv c{s.units};
-  JsonObject o(out);
-  o.string("name", s.name);
-  o.string("status", to_string(sum.status));
-  o.string("solver", sum.solver);
-  o.string("units", to_string(s.units));
-  o.string("case", to_string(s.launch_case));
-  o.number("time_of_flight", sum.time_of_flight);
-  o.number("range", c.len(sum.range));
-  o.key("apex");
-  {
-    JsonObject a(out);
-    a.number("time", sum.apex.t);
-    a.number("height", c.len(sum.apex.x[1]));
-    a.number("x", c.len(sum.apex.x[0]));
-    a.number("z", c.len(sum.apex.x[2]));
-    a.close();
-  }
-  o.key("impact");
-  {
-    JsonObject i(out);
-    i.number("time", sum.impact.t);
-    state_fields(i, c, sum.impact.x);
-    i.number("angle_deg", impact_angle_deg(velocity(sum.impact.x)));
-    i.close();
-  }
-  o.number("max_speed", c.spd(sum.max_speed));
-  if (sum.solver == "numeric") o.number("max_acceleration", c.acc(sum.max_acceleration));
-  o.integer("steps", sum.steps);
-  o.integer("rhs_evals", sum.rhs_evals);
-  if (sum.terminal_velocity) o.number("terminal_velocity", c.spd(*sum.terminal_velocity));
-  if (s.problem.spin) spin_fields(o, s.problem);
-  if (sum.rocket) rocket_fields(out, o, c, *sum.rocket);
-  o.close();
+  j.field("name", s.name);
+  j.field("status", to_string(sum.status));
+  j.field("solver", sum.solver);
+  j.field("units", to_string(s.units));
+  j.field("case", to_string(s.launch_case));
+  j.field("time_of_flight", sum.time_of_flight);
+  j.field("range", c.len(sum.range));
+  j.key("apex").begin_object();
+  j.field("time", sum.apex.t);
+  j.field("height", c.len(sum.apex.x[1]));
+  j.field("x", c.len(sum.apex.x[0]));
+  j.field("z", c.len(sum.apex.x[2]));
+  j.end_object();
+  j.key("impact").begin_object();
+  j.field("time", sum.impact.t);
+  state_fields(j, c, sum.impact.x);
+  j.field("angle_deg", impact_angle_deg(velocity(sum.impact.x)));
+  j.end_object();
+  j.field("max_speed", c.spd(sum.max_speed));
+  if (sum.solver == "numeric") j.field("max_acceleration", c.acc(sum.max_acceleration));
+  j.field("steps", sum.steps);
+  j.field("rhs_evals", sum.rhs_evals);
+  if (sum.terminal_velocity) j.field("terminal_velocity", c.spd(*sum.terminal_velocity));
+  if (s.problem.spin) spin_fields(j, s.problem);
+  if (sum.rocket) rocket_fields(j, c, *sum.rocket);
+}
+
+// The varied values of a sweep point as the leading fields: "launch.angle":30,...
+void value_fields(JsonWriter& j, const std::vector<std::string>& keys, const std::vector<double>& values) {
+  for (std::size_t i = 0; i < keys.size() && i < values.size(); ++i) j.field(keys[i], values[i]);
 }
 
 }  // namespace
@@ -173,6 +233,95 @@ void append_json_string(std::string& out, std::string_view s) {
     }
   }
   out += '"';
+}
+
+void JsonWriter::separate() {
+  if (after_key_) {  // the value of a key: the comma went before the key
+    after_key_ = false;
+    return;
+  }
+  if (depth_ > 0) {
+    const std::uint64_t bit = std::uint64_t{1} << (depth_ - 1);
+    if (has_elements_ & bit) out_ += ',';
+    has_elements_ |= bit;
+  }
+}
+
+void JsonWriter::open(char c) {
+  separate();
+  if (depth_ >= 64) throw std::logic_error("JsonWriter: nesting deeper than 64");
+  out_ += c;
+  ++depth_;
+  has_elements_ &= ~(std::uint64_t{1} << (depth_ - 1));
+}
+
+void JsonWriter::close(char c) {
+  if (depth_ == 0 || after_key_) throw std::logic_error("JsonWriter: unbalanced close");
+  out_ += c;
+  --depth_;
+}
+
+JsonWriter& JsonWriter::begin_object() {
+  open('{');
+  return *this;
+}
+JsonWriter& JsonWriter::end_object() {
+  close('}');
+  return *this;
+}
+JsonWriter& JsonWriter::begin_array() {
+  open('[');
+  return *this;
+}
+JsonWriter& JsonWriter::end_array() {
+  close(']');
+  return *this;
+}
+
+JsonWriter& JsonWriter::key(std::string_view k) {
+  separate();
+  append_json_string(out_, k);
+  out_ += ':';
+  after_key_ = true;
+  return *this;
+}
+
+JsonWriter& JsonWriter::value(double v) {
+  separate();
+  num(out_, v, "null");
+  return *this;
+}
+
+JsonWriter& JsonWriter::value(std::optional<double> v) { return v ? value(*v) : value(nullptr); }
+
+JsonWriter& JsonWriter::value(std::string_view v) {
+  separate();
+  append_json_string(out_, v);
+  return *this;
+}
+
+JsonWriter& JsonWriter::value(bool v) {
+  separate();
+  out_ += v ? "true" : "false";
+  return *this;
+}
+
+JsonWriter& JsonWriter::value(std::nullptr_t) {
+  separate();
+  out_ += "null";
+  return *this;
+}
+
+JsonWriter& JsonWriter::signed_value(std::int64_t v) {
+  separate();
+  fmt::format_to(std::back_inserter(out_), "{}", v);
+  return *this;
+}
+
+JsonWriter& JsonWriter::unsigned_value(std::uint64_t v) {
+  separate();
+  fmt::format_to(std::back_inserter(out_), "{}", v);
+  return *this;
 }
 
 Columns Columns::of(const Scenario& s) {
@@ -222,64 +371,73 @@ void append_trajectory_csv_row(std::string& out, const Scenario& s, const Column
 void append_run_json(std::string& out, const Scenario& s, const Summary& sum, const std::vector<Sample>& rows) {
   const Columns c = Columns::of(s);
   const auto cols = trajectory_columns();
-  out += "{\"summary\":";
-  summary_object(out, s, sum);
-  out += ",\"trajectory\":[";
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    if (r) out += ',';
-    JsonObject o(out);
+  JsonWriter j(out);
+  j.begin_object().key("summary").begin_object();
+  summary_fields(j, s, sum);
+  j.end_object().key("trajectory").begin_array();
+  for (const Sample& row : rows) {
+    j.begin_object();
     for (std::size_t i = 0; i < cols.size(); ++i)
-      if (c.mask >> i & 1u) o.number(cols[i].name, column_value(cols[i], rows[r], s.units));
-    o.close();
+      if (c.mask >> i & 1u) j.field(cols[i].name, column_value(cols[i], row, s.units));
+    j.end_object();
   }
-  out += "]}\n";
+  j.end_array().end_object();
+  out += '\n';
 }
 
 void append_summary_json(std::string& out, const Scenario& s, const Summary& sum) {
-  summary_object(out, s, sum);
+  JsonWriter j(out);
+  j.begin_object();
+  summary_fields(j, s, sum);
+  j.end_object();
+  out += '\n';
+}
+
+void append_summary_json(std::string& out, const Scenario& s, const Summary& sum,
+                         const std::vector<std::string>& value_keys, const std::vector<double>& values) {
+  JsonWriter j(out);
+  j.begin_object();
+  value_fields(j, value_keys, values);
+  summary_fields(j, s, sum);
+  j.end_object();
+  out += '\n';
+}
+
+void append_point_error_json(std::string& out, const std::vector<std::string>& value_keys,
+                             const std::vector<double>& values, std::size_t index, std::string_view error) {
+  JsonWriter j(out);
+  j.begin_object();
+  value_fields(j, value_keys, values);
+  j.field("index", index).field("status", "error").field("error", error);
+  j.end_object();
   out += '\n';
 }
 
 std::string summary_csv_header() {
-  return "name,status,solver,units,case,time_of_flight,range,apex_time,apex_height,apex_x,apex_z,"
-         "impact_time,impact_x,impact_y,impact_z,impact_vx,impact_vy,impact_vz,impact_speed,impact_angle_deg,"
-         "max_speed,steps,rhs_evals,terminal_velocity,spin_factor,max_acceleration,"
-         "liftoff_time,burnout_time,burnout_speed,burnout_altitude,burnout_mass,total_impulse\n";
+  std::string h;
+  for (const SummaryColumn& col : kSummaryColumns) {
+    if (!h.empty()) h += ',';
+    h += col.name;
+  }
+  h += '\n';
+  return h;
 }
 
 void append_summary_csv(std::string& out, const Scenario& s, const Summary& sum) {
-  const Conv c{s.units};
-  csv_field(out, s.name);
-  fmt::format_to(std::back_inserter(out), ",{},{},{},{}", to_string(sum.status), sum.solver,
-                 to_string(s.units), to_string(s.launch_case));
-  const StateVec& x = sum.impact.x;
-  const double vals[] = {sum.time_of_flight, c.len(sum.range), sum.apex.t, c.len(sum.apex.x[1]),
-                         c.len(sum.apex.x[0]), c.len(sum.apex.x[2]), sum.impact.t, c.len(x[0]), c.len(x[1]),
-                         c.len(x[2]), c.spd(x[3]), c.spd(x[4]), c.spd(x[5]), c.spd(velocity(x).norm()),
-                         impact_angle_deg(velocity(x)), c.spd(sum.max_speed)};
-  for (double v : vals) {
-    out += ',';
-    num(out, v, "");
+  const SummaryRow row{s, sum, Conv{s.units}};
+  bool first = true;
+  for (const SummaryColumn& col : kSummaryColumns) {
+    if (!first) out += ',';
+    first = false;
+    const CsvValue v = col.value(row);
+    if (const auto* d = std::get_if<double>(&v)) {
+      num(out, *d, "");
+    } else if (const auto* n = std::get_if<long>(&v)) {
+      fmt::format_to(std::back_inserter(out), "{}", *n);
+    } else if (const auto* t = std::get_if<std::string_view>(&v)) {
+      csv_field(out, *t);
+    }  // std::monostate: an empty field
   }
-  fmt::format_to(std::back_inserter(out), ",{},{},", sum.steps, sum.rhs_evals);
-  if (sum.terminal_velocity) num(out, c.spd(*sum.terminal_velocity), "");
-  out += ',';
-  if (s.problem.spin) num(out, launch_spin_factor(s.problem), "");
-  out += ',';
-  if (sum.solver == "numeric") num(out, c.acc(sum.max_acceleration), "");
-  // Rocket fields (empty without a rocket, or when the run ended before the event).
-  const RocketSummary* r = sum.rocket ? &*sum.rocket : nullptr;
-  out += ',';
-  if (r && r->liftoff_time) num(out, *r->liftoff_time, "");
-  const EventPoint* b = r && r->burnout ? &*r->burnout : nullptr;
-  const double burnout[] = {b ? b->t : NAN, b ? c.spd(velocity(b->x).norm()) : NAN, b ? c.len(b->x[1]) : NAN,
-                            b ? c.mass(b->x[6]) : NAN};
-  for (double v : burnout) {
-    out += ',';
-    num(out, v, "");
-  }
-  out += ',';
-  if (r) num(out, c.force(r->total_impulse), "");
   out += '\n';
 }
 

@@ -2,8 +2,12 @@
 // CSV and JSON writers. Numbers leave the core in SI and are converted to
 // the scenario's unit system here. Every number printed is finite: a
 // non-finite value is written as null (JSON) or an empty field (CSV).
+#include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "traj/io/scenario.hpp"
@@ -30,11 +34,70 @@ void append_run_json(std::string& out, const Scenario& s, const Summary& sum, co
 
 // One line of JSON (JSON Lines for several).
 void append_summary_json(std::string& out, const Scenario& s, const Summary& sum);
-// One header, then one row per scenario.
+// A sweep point's line: the varied values first ({"launch.angle":30,...), then the summary's fields.
+void append_summary_json(std::string& out, const Scenario& s, const Summary& sum,
+                         const std::vector<std::string>& value_keys, const std::vector<double>& values);
+// A sweep point that is no valid scenario: {"launch.angle":30,...,"index":i,"status":"error","error":"..."}
+void append_point_error_json(std::string& out, const std::vector<std::string>& value_keys,
+                             const std::vector<double>& values, std::size_t index, std::string_view error);
+// One header, then one row per scenario: both from one column table (src/io/writers.cpp).
 std::string summary_csv_header();
 void append_summary_csv(std::string& out, const Scenario& s, const Summary& sum);
 
 // JSON string literal with escapes.
 void append_json_string(std::string& out, std::string_view s);
+
+// The one JSON writer: appends objects and arrays to `out`, commas and
+// colons placed for the caller, keys in call order. Numbers are written in
+// shortest round-trip form ("0.1", "1e+300"; -0 as 0), a non-finite number
+// or std::nullopt as null, strings escaped by append_json_string.
+//   JsonWriter j(out);
+//   j.begin_object().field("name", s.name).key("apex").begin_object().field("height", h).end_object();
+//   j.end_object();
+class JsonWriter {
+ public:
+  explicit JsonWriter(std::string& out) : out_(out) {}
+
+  JsonWriter& begin_object();
+  JsonWriter& end_object();
+  JsonWriter& begin_array();
+  JsonWriter& end_array();
+  JsonWriter& key(std::string_view k);  // inside an object, before each value
+
+  JsonWriter& value(double v);
+  JsonWriter& value(std::optional<double> v);
+  JsonWriter& value(std::string_view v);
+  JsonWriter& value(const char* v) { return value(std::string_view(v)); }
+  JsonWriter& value(const std::string& v) { return value(std::string_view(v)); }
+  JsonWriter& value(bool v);
+  JsonWriter& value(std::nullptr_t);
+  template <class I>
+    requires(std::is_integral_v<I> && !std::is_same_v<I, bool>)
+  JsonWriter& value(I v) {
+    if constexpr (std::is_signed_v<I>) {
+      return signed_value(static_cast<std::int64_t>(v));
+    } else {
+      return unsigned_value(static_cast<std::uint64_t>(v));
+    }
+  }
+
+  // key(k).value(v)
+  template <class T>
+  JsonWriter& field(std::string_view k, const T& v) {
+    return key(k).value(v);
+  }
+
+ private:
+  JsonWriter& signed_value(std::int64_t v);
+  JsonWriter& unsigned_value(std::uint64_t v);
+  void separate();  // the comma before an element, unless it is the first
+  void open(char c);
+  void close(char c);
+
+  std::string& out_;
+  std::uint64_t has_elements_ = 0;  // bit d: the container at depth d has an element already
+  int depth_ = 0;
+  bool after_key_ = false;
+};
 
 }  // namespace traj::io

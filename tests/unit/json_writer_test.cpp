@@ -1,0 +1,91 @@
+// io::JsonWriter, the one JSON writer, and the summary CSV's column table.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+
+#include "traj/io/scenario.hpp"
+#include "traj/io/writers.hpp"
+#include "traj/solve.hpp"
+
+namespace traj::io {
+namespace {
+
+TEST(JsonWriterTest, NestedObjectsAndArraysGetCommasAndColons) {
+  std::string out;
+  JsonWriter j(out);
+  j.begin_object().field("a", 1).key("b").begin_object().field("c", "d").end_object();
+  j.key("e").begin_array().value(1.5).begin_object().end_object().begin_array().end_array().value(true).end_array();
+  j.field("f", false).end_object();
+  EXPECT_EQ(out, R"({"a":1,"b":{"c":"d"},"e":[1.5,{},[],true],"f":false})");
+}
+
+TEST(JsonWriterTest, NumbersAreShortestRoundTripAndNonFiniteIsNull) {
+  std::string out;
+  JsonWriter j(out);
+  j.begin_array().value(0.1).value(-0.0).value(1e300).value(std::nan("")).value(HUGE_VAL);
+  j.value(std::optional<double>{}).value(std::optional<double>{2.5}).value(nullptr).end_array();
+  EXPECT_EQ(out, "[0.1,0,1e+300,null,null,null,2.5,null]");
+  // Round trip: the text reads back as the same double.
+  const double x = 0.30000000000000004;
+  std::string t;
+  JsonWriter(t).value(x);
+  EXPECT_EQ(std::strtod(t.c_str(), nullptr), x) << t;
+}
+
+TEST(JsonWriterTest, IntegersKeepEveryDigit) {
+  std::string out;
+  JsonWriter j(out);
+  j.begin_array().value(std::numeric_limits<std::uint64_t>::max()).value(std::numeric_limits<std::int64_t>::min());
+  j.value(std::size_t{7}).value(-3).end_array();
+  EXPECT_EQ(out, "[18446744073709551615,-9223372036854775808,7,-3]");
+}
+
+TEST(JsonWriterTest, StringsAndKeysAreEscaped) {
+  std::string out;
+  JsonWriter j(out);
+  j.begin_object().field("k\"ey", "a\\b\n\x01").end_object();
+  EXPECT_EQ(out, R"({"k\"ey":"a\\b\n\u0001"})");
+}
+
+TEST(JsonWriterTest, UnbalancedCloseThrows) {
+  std::string out;
+  JsonWriter j(out);
+  EXPECT_THROW(j.end_object(), std::logic_error);
+  j.begin_object().key("k");
+  EXPECT_THROW(j.end_object(), std::logic_error);  // a key without its value
+}
+
+// The summary CSV's header and rows come from one table: every row has the
+// header's width, with and without the optional spin and rocket fields.
+TEST(SummaryCsvTest, RowsHaveTheHeaderWidth) {
+  const std::string header = summary_csv_header();
+  const auto width = [](const std::string& line) { return std::count(line.begin(), line.end(), ','); };
+  EXPECT_EQ(header.rfind("name,status,solver,units,case,time_of_flight,range,", 0), 0u) << header;
+  EXPECT_EQ(width(header), 31) << header;  // 32 columns
+  for (const char* f : {"same_level_si.json", "golf_slice.json", "model_rocket.json"}) {
+    const auto scenarios = load_scenarios(std::string(TRAJ_SOURCE_DIR) + "/scenarios/" + f, {});
+    ASSERT_EQ(scenarios.size(), 1u) << f;
+    Scenario s = scenarios[0];
+    SolveOptions so;
+    so.force_numeric = s.force_numeric;
+    const Summary sum = solve(s.problem, so, nullptr);
+    std::string row;
+    append_summary_csv(row, s, sum);
+    EXPECT_EQ(width(row), width(header)) << f << ": " << row;
+    EXPECT_EQ(row.back(), '\n') << f;
+    // A name with a comma is quoted, and still one field.
+    s.name = "a,b";
+    std::string quoted;
+    append_summary_csv(quoted, s, sum);
+    EXPECT_EQ(quoted.rfind("\"a,b\",", 0), 0u) << quoted;
+    EXPECT_EQ(width(quoted), width(header) + 1) << f;  // the comma inside the quotes
+  }
+}
+
+}  // namespace
+}  // namespace traj::io
