@@ -78,7 +78,7 @@ int run(const SummaryOptions& o) {
     for (io::BatchEntry& e : entries) {
       ++r.records;
       r.from_array = r.from_array || e.from_array;
-      if (e.scenario && o.input.solver == "analytic" && !closed_form_applies(e.scenario->problem)) {
+      if (e.scenario && o.input.solver == SolverChoice::analytic && !closed_form_applies(e.scenario->problem)) {
         e.error = fmt::format("{}: --solver analytic: the closed form does not apply (drag is on)", e.scenario->source);
         e.scenario.reset();
       }

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <string>
+#include <utility>
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -17,8 +19,21 @@ void ScenarioInput::add_options(CLI::App& app) {
   app.add_option("scenarios", files, "Scenario files (JSON object or array); '-' reads stdin");
   app.add_option("--set", sets, "Override a scenario value: key.path=value (repeatable)")->type_name("KEY=VALUE")
       ->allow_extra_args(false);  // one value per --set, so in "--set k=v -" the "-" stays positional
-  app.add_option("--solver", solver, "auto (closed form when it applies), analytic or numeric")
-      ->check(CLI::IsMember({"auto", "analytic", "numeric"}));
+  // The names map to the enum; nothing else is accepted (CheckedTransformer would also take "0", "1", "2").
+  static const std::pair<const char*, SolverChoice> kNames[] = {
+      {"auto", SolverChoice::automatic}, {"analytic", SolverChoice::analytic}, {"numeric", SolverChoice::numeric}};
+  CLI::Validator names(
+      [](std::string& text) -> std::string {
+        for (const auto& [name, value] : kNames) {
+          if (text == name) {
+            text = std::to_string(static_cast<int>(value));
+            return {};
+          }
+        }
+        return text + " not in {auto,analytic,numeric}";
+      },
+      "{auto,analytic,numeric}");
+  app.add_option("--solver", solver, "auto (closed form when it applies), analytic or numeric")->transform(names);
 }
 
 std::vector<io::Scenario> ScenarioInput::load() const {
@@ -34,7 +49,7 @@ std::vector<io::Scenario> ScenarioInput::load() const {
     for (auto& s : batch) all.push_back(std::move(s));
   }
   for (const io::Scenario& s : all) {
-    if (solver == "analytic" && !closed_form_applies(s.problem)) {
+    if (solver == SolverChoice::analytic && !closed_form_applies(s.problem)) {
       throw io::InputError(fmt::format("{}: --solver analytic: the closed form does not apply (drag or spin is on)", s.source));
     }
   }
@@ -44,7 +59,7 @@ std::vector<io::Scenario> ScenarioInput::load() const {
 SolveOptions ScenarioInput::options_for(const io::Scenario& s, double interval_override) const {
   SolveOptions o;
   o.interval = interval_override > 0.0 ? interval_override : (s.interval > 0.0 ? s.interval : io::default_interval(s));
-  o.force_numeric = solver == "numeric" || (solver == "auto" && s.force_numeric);
+  o.force_numeric = solver == SolverChoice::numeric || (solver == SolverChoice::automatic && s.force_numeric);
   return o;
 }
 

@@ -134,7 +134,7 @@ io::Varier load_varier(const std::string& path, const ScenarioInput& in, const s
     text = io::read_file(path);
   }
   io::Varier v(text, src, overrides, paths);
-  if (in.solver == "analytic" && !closed_form_applies(v.base().problem)) {
+  if (in.solver == SolverChoice::analytic && !closed_form_applies(v.base().problem)) {
     throw io::InputError(fmt::format("{}: --solver analytic: the closed form does not apply (drag is on)", src.name));
   }
   return v;
