@@ -11,6 +11,7 @@
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "output.hpp"
 #include "traj/aim.hpp"
 #include "traj/io/error.hpp"
 #include "traj/io/writers.hpp"
@@ -168,7 +169,7 @@ Action setup_aim(CLI::App& app) {
   sub->add_flag("--max-range", opt->max_range, "Find the elevation of maximum range instead");
   sub->add_option("--miss-tolerance", opt->miss_tol, "Largest miss (scenario length unit) accepted as a hit")
       ->check(CLI::PositiveNumber);
-  sub->add_option("-o,--output", opt->output, "Write to FILE (atomically) instead of stdout");
+  add_output_option(*sub, opt->output, "Write the answer");
   return [sub, opt]() { return sub->parsed() ? run(*opt) : -1; };
 }
 

@@ -9,6 +9,7 @@
 #include <iterator>
 #include <memory>
 #include <numbers>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -208,9 +209,9 @@ int run(const McOptions& o) {
   const io::Varier varier = load_varier(o.input.files.empty() ? "" : o.input.files[0], o.input, paths);
   const io::Scenario& base = varier.base();
   const bool json_samples = o.samples_format == "json";
-  std::unique_ptr<OutputStream> samples_out;
+  std::optional<Output> samples_out;
   if (!o.samples_out.empty()) {
-    samples_out = std::make_unique<OutputStream>(o.samples_out);
+    samples_out.emplace(o.samples_out);
     if (!json_samples) samples_out->write(io::sample_csv_header(paths));
   }
 
@@ -314,12 +315,12 @@ Action setup_montecarlo(CLI::App& app) {
       ->type_name("KEY=LO,HI")
       ->allow_extra_args(false);
   sub->add_option("--shard", opt->shard, "K/M: only the samples i with i mod M == K")->type_name("K/M");
-  sub->add_option("--samples-out", opt->samples_out, "Write one record per sample to FILE");
+  add_output_option(*sub, opt->samples_out, "Write one record per sample (default: none)", "--samples-out");
   sub->add_option("--samples-format", opt->samples_format, "json (JSON Lines, mergeable; default) or csv")
       ->check(CLI::IsMember({"json", "csv"}));
   sub->add_option("--merge", opt->merge, "Statistics of per-sample JSON Lines files (shards) instead of a run")
       ->type_name("FILES");
-  sub->add_option("-o,--output", opt->output, "Write the statistics to FILE (atomically) instead of stdout");
+  add_output_option(*sub, opt->output, "Write the statistics");
   sub->add_option("-j,--jobs", opt->jobs, "Worker threads (default: all cores)");
   return [sub, opt]() { return sub->parsed() ? run(*opt) : -1; };
 }

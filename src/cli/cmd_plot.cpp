@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "output.hpp"
 #include "traj/io/columns.hpp"
 #include "traj/io/error.hpp"
 #include "traj/io/svg.hpp"
@@ -153,7 +154,7 @@ Action setup_plot(CLI::App& app) {
   sub->add_option("--width", opt->width, "Picture width, px")->check(CLI::Range(200, 10000));
   sub->add_option("--height", opt->height, "Picture height, px")->check(CLI::Range(200, 10000));
   sub->add_flag("--equal", opt->equal, "Same scale on both axes (true shapes; for --view side/top)");
-  sub->add_option("-o,--output", opt->output, "Write to FILE (atomically) instead of stdout");
+  add_output_option(*sub, opt->output, "Write the SVG picture");
   return [sub, opt]() { return sub->parsed() ? run(*opt) : -1; };
 }
 

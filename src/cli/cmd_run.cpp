@@ -3,6 +3,7 @@
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "output.hpp"
 #include "traj/io/limits.hpp"
 #include "traj/io/writers.hpp"
 
@@ -55,7 +56,7 @@ Action setup_run(CLI::App& app) {
   sub->add_option("--interval", opt->interval, "Seconds between rows (default: scenario output.interval, else ~100-250 rows)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--format", opt->format, "csv or json")->check(CLI::IsMember({"csv", "json"}));
-  sub->add_option("-o,--output", opt->output, "Write to FILE (atomically) instead of stdout");
+  add_output_option(*sub, opt->output, "Write the trajectory");
   return [sub, opt]() { return sub->parsed() ? run(*opt) : -1; };
 }
 

@@ -46,7 +46,7 @@ int run(const SummaryOptions& o) {
   for (const std::string& f : files) {
     if (f != "-") io::DocumentReader check(f);
   }
-  OutputStream out(o.output);
+  Output out(o.output);
 
   // Sources one after another; only --set: a single "{}" scenario.
   std::size_t next_file = 0;
@@ -145,7 +145,7 @@ Action setup_summary(CLI::App& app) {
   auto opt = std::make_shared<SummaryOptions>();
   opt->input.add_options(*sub);
   sub->add_option("--format", opt->format, "json (JSON Lines) or csv")->check(CLI::IsMember({"json", "csv"}));
-  sub->add_option("-o,--output", opt->output, "Write to FILE (atomically) instead of stdout");
+  add_output_option(*sub, opt->output, "Write the summaries");
   sub->add_option("-j,--jobs", opt->jobs, "Worker threads (default: all cores)");
   return [sub, opt]() { return sub->parsed() ? run(*opt) : -1; };
 }

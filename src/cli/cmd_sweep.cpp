@@ -44,7 +44,7 @@ int run(const SweepOptions& o) {
   const io::Varier varier = load_varier(o.input.files.empty() ? "" : o.input.files[0], o.input, paths);
   const bool csv = o.format == "csv";
 
-  OutputStream out(o.output);
+  Output out(o.output);
   if (csv) {
     std::string h;
     append_value_header(h, paths);
@@ -87,7 +87,7 @@ Action setup_sweep(CLI::App& app) {
       ->allow_extra_args(false)  // one value per --vary: a scenario file after it stays positional
       ->required();
   sub->add_option("--format", opt->format, "csv (default) or json (JSON Lines)")->check(CLI::IsMember({"csv", "json"}));
-  sub->add_option("-o,--output", opt->output, "Write to FILE (atomically) instead of stdout");
+  add_output_option(*sub, opt->output, "Write the summaries");
   sub->add_option("-j,--jobs", opt->jobs, "Worker threads (default: all cores)");
   return [sub, opt]() { return sub->parsed() ? run(*opt) : -1; };
 }

@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "output.hpp"
 #include "traj/io/error.hpp"
 #include "traj/io/units.hpp"
 #include "traj/terminal.hpp"

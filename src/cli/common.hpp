@@ -32,9 +32,4 @@ struct ScenarioInput {
   SolveOptions options_for(const io::Scenario& s, double interval_override) const;
 };
 
-// Writes to stdout, or to a file through a temporary name and a rename, so a
-// failed or interrupted run never leaves a half-written file (a device or
-// FIFO is written in place). Throws io::IoError.
-void write_output(const std::string& path, const std::string& data);
-
 }  // namespace traj::cli

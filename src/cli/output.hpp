@@ -1,27 +1,71 @@
 #pragma once
-// Streaming output for batches: stdout, or a file written through a
-// temporary name and renamed on commit(), so a failed run leaves no
-// half-written file. Buffered: one write per ~64 KiB.
-#include <cstdio>
+// The one output writer. Every file a subcommand writes (-o of every
+// subcommand, montecarlo --samples-out, stdout) goes through Output; what it
+// does depends on what the path names when it is opened:
+//
+//  - "" or "-", or the very file our stdout (or stderr) is open on, as
+//    /dev/stdout and /proc/self/fd/1 are: that stream, written in place.
+//  - a FIFO, character or block device (or a symlink to one: /dev/null,
+//    /dev/full): opened and written in place, never replaced. A socket cannot
+//    be opened and is an IoError, never replaced either.
+//  - a regular file, or a path that does not exist yet: written to
+//    "FINAL.tmpPID" beside it and renamed onto it by commit(). The temporary
+//    is removed on any error, when the Output dies without commit(), and by
+//    SIGINT/SIGTERM/SIGHUP (TempFileGuard). A symlink (or a chain of them) is
+//    followed to its final target, and the temporary is written beside that
+//    target and renamed onto it: the symlink itself is never replaced.
+//  - a directory, or a path under a missing directory or a regular file
+//    ("file.txt/out.csv"): IoError before anything is written.
+//
+// Writing is buffered (one write per ~64 KiB). In place (stdout, FIFO,
+// device) the data goes out in line-aligned chunks, and a signal arriving
+// during a chunk takes effect after it, so a reader sees whole lines only.
+// Every open, write, close or rename error, ENOSPC included, throws
+// io::IoError ("PATH: write error: No space left on device"), which main maps
+// to exit 3. In place, what was written before the error stays written; a
+// regular file is left as it was.
+#include <optional>
 #include <string>
+#include <string_view>
+
+#include <CLI/CLI.hpp>
+
+#include "signals.hpp"
 
 namespace traj::cli {
 
-class OutputStream {
+class Output {
  public:
-  explicit OutputStream(const std::string& path);  // "" or "-" = stdout; throws io::IoError
-  ~OutputStream();                                  // without commit(): the temporary file is removed
-  OutputStream(const OutputStream&) = delete;
-  OutputStream& operator=(const OutputStream&) = delete;
+  explicit Output(const std::string& path);  // throws io::IoError
+  ~Output();                                 // without commit(): nothing more is written, the temporary is removed
+  Output(const Output&) = delete;
+  Output& operator=(const Output&) = delete;
 
   void write(std::string_view data);
-  void commit();  // flushes; renames the temporary file into place
+  void commit();  // writes what is buffered; closes; renames the temporary into place
 
  private:
-  void flush();
-  std::string path_, tmp_, buf_;
-  std::FILE* f_ = nullptr;
-  bool committed_ = false;
+  void write_lines(std::string_view data);  // in place: whole lines, one chunk at a time
+  void write_raw(std::string_view data);
+  [[noreturn]] void fail(const char* what, int err);
+
+  std::string path_;   // as given, for messages
+  std::string final_;  // the regular file the temporary replaces (symlinks followed)
+  std::string tmp_;    // empty: written in place
+  std::string buf_;
+  std::optional<TempFileGuard> guard_;
+  int fd_ = -1;
+  bool own_fd_ = false;  // false for stdout and stderr
+  bool done_ = false;
 };
+
+// The whole of `data` through Output: open, write, commit.
+void write_output(const std::string& path, std::string_view data);
+
+// Registers an output option the same way for every subcommand (-o,--output
+// unless `name` says otherwise); `what` starts the help text ("Write the
+// statistics"), which goes on to say how FILE is written.
+CLI::Option* add_output_option(CLI::App& app, std::string& path, const std::string& what,
+                               const std::string& name = "-o,--output");
 
 }  // namespace traj::cli

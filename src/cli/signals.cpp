@@ -1,8 +1,10 @@
 #include "signals.hpp"
 
-#include <algorithm>
 #include <csignal>
 #include <cstring>
+#include <stdexcept>
+
+#include <pthread.h>
 
 #include <signal.h>
 #include <unistd.h>
@@ -11,9 +13,11 @@ namespace traj::cli {
 
 namespace {
 
-// Shared with the handler: a fixed buffer and flags, all async-signal-safe to use.
-char g_temp_path[4096];
-volatile std::sig_atomic_t g_temp_active = 0;
+// Shared with the handler: fixed buffers and flags, all async-signal-safe to use.
+// A slot's path is written before its flag is set, and the flag cleared before reuse.
+constexpr int kSlots = 4;
+char g_temp_path[kSlots][4096];
+volatile std::sig_atomic_t g_temp_active[kSlots] = {};
 volatile std::sig_atomic_t g_defer = 0;
 volatile std::sig_atomic_t g_pending = 0;
 
@@ -28,7 +32,8 @@ volatile std::sig_atomic_t g_pending = 0;
 }
 
 extern "C" void on_signal(int sig) {
-  if (g_temp_active) ::unlink(g_temp_path);
+  for (int i = 0; i < kSlots; ++i)
+    if (g_temp_active[i]) ::unlink(g_temp_path[i]);
   if (g_defer) {
     g_pending = sig;  // the writer delivers it at the next line boundary
     return;
@@ -48,15 +53,29 @@ void install_signal_cleanup() {
   }
 }
 
-TempFileGuard::TempFileGuard(const std::string& path) {
-  g_temp_active = 0;
-  const std::size_t n = std::min(path.size(), sizeof g_temp_path - 1);
-  std::memcpy(g_temp_path, path.data(), n);
-  g_temp_path[n] = '\0';
-  if (n == path.size()) g_temp_active = 1;  // a longer path is beyond PATH_MAX anyway
+TempFileGuard::TempFileGuard(const std::string& path) : slot_(-1) {
+  if (path.size() >= sizeof g_temp_path[0]) throw std::length_error("temporary file name longer than PATH_MAX");
+  for (int i = 0; i < kSlots; ++i) {
+    if (!g_temp_active[i]) {
+      slot_ = i;
+      break;
+    }
+  }
+  if (slot_ < 0) throw std::length_error("too many temporary files at once");
+  std::memcpy(g_temp_path[slot_], path.c_str(), path.size() + 1);
+  g_temp_active[slot_] = 1;
 }
 
-TempFileGuard::~TempFileGuard() { g_temp_active = 0; }
+TempFileGuard::~TempFileGuard() { g_temp_active[slot_] = 0; }
+
+BlockSignals::BlockSignals() {
+  sigset_t set;
+  sigemptyset(&set);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&set, sig);
+  pthread_sigmask(SIG_BLOCK, &set, &old_);
+}
+
+BlockSignals::~BlockSignals() { pthread_sigmask(SIG_SETMASK, &old_, nullptr); }  // a held signal is delivered now
 
 DeferSignals::DeferSignals() { g_defer = 1; }
 

@@ -9,18 +9,38 @@
 // The process then dies of the same signal, as the shell expects.
 #include <string>
 
+#include <signal.h>
+
 namespace traj::cli {
 
 // Installs the handlers (once, from main).
 void install_signal_cleanup();
 
-// While alive, the handlers unlink `path` if a signal arrives.
+// While alive, the handlers unlink `path` if a signal arrives. Several can be
+// alive at once (montecarlo's --samples-out and -o); throws std::length_error
+// past a small fixed number, or for a path longer than PATH_MAX.
 class TempFileGuard {
  public:
   explicit TempFileGuard(const std::string& path);
   ~TempFileGuard();
   TempFileGuard(const TempFileGuard&) = delete;
   TempFileGuard& operator=(const TempFileGuard&) = delete;
+
+ private:
+  int slot_;
+};
+
+// While alive, SIGINT, SIGTERM and SIGHUP are blocked (held by the kernel):
+// creating a temporary and registering its TempFileGuard happen as one step.
+class BlockSignals {
+ public:
+  BlockSignals();
+  ~BlockSignals();
+  BlockSignals(const BlockSignals&) = delete;
+  BlockSignals& operator=(const BlockSignals&) = delete;
+
+ private:
+  sigset_t old_;
 };
 
 // While alive, a signal is held until check() (or the destructor) delivers it.

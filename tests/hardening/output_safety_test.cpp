@@ -1,19 +1,25 @@
 // Output safety: a failing run leaves no file behind; write errors are exit 3
 // with one line; an interrupted run (SIGINT) leaves no temporary file and
-// either no output or the complete one.
+// either no output or the complete one. The second half runs every writer
+// (run, summary, sweep, aim, plot, montecarlo --samples-out and -o) against
+// every kind of destination: FIFO, full device, symlinks, SIGINT, a bad directory.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -207,6 +213,289 @@ TEST(OutputSafetyTest, InterruptOnStdoutLeavesCompleteLines) {
   EXPECT_LT(got.size(), full.out.size());
   EXPECT_EQ(got.back(), '\n') << "the output ends inside a line";
   EXPECT_EQ(full.out.compare(0, got.size(), got), 0) << "not a prefix of the full output";
+}
+
+// ---------------------------------------------------------------------------
+// Every writer against every kind of destination (issue 11: one output writer).
+
+// traj with stdin from /dev/null and stdout, stderr into files (or /dev/null);
+// arguments go to execve directly, so a long list is no problem.
+pid_t spawn_with(const std::vector<std::string>& args, const std::string& out_path, const std::string& err_path,
+                 int out_flags = O_WRONLY | O_CREAT | O_TRUNC) {
+  std::vector<std::string> argv_s{TRAJ_EXE};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 1, out_path.c_str(), out_flags, 0644);
+  posix_spawn_file_actions_addopen(&fa, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = -1;
+  EXPECT_EQ(posix_spawn(&pid, TRAJ_EXE, &fa, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&fa);
+  return pid;
+}
+
+// The exit code, or -N when traj died of signal N.
+int wait_rc(pid_t pid) {
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid) return -1000;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
+
+// Runs traj to the end; out and err hold what it printed.
+RunResult spawn_run(const std::vector<std::string>& args) {
+  const TempDir d;
+  const std::string out = (d.path / "out").string(), err = (d.path / "err").string();
+  RunResult r;
+  r.rc = wait_rc(spawn_with(args, out, err));
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+std::vector<std::string> with(std::vector<std::string> args, const std::string& option, const std::string& path) {
+  args.push_back(option);
+  args.push_back(path);
+  return args;
+}
+
+// One writer: a subcommand and the option that names its file.
+struct WriterCase {
+  std::string name;
+  std::vector<std::string> args;       // a short output (a few KB)
+  std::vector<std::string> long_args;  // a long one (MB, or a long computation), to interrupt
+  std::string option;                  // "-o" or "--samples-out"
+  bool long_output = true;             // long_args write MB (not only compute for long)
+};
+
+std::vector<WriterCase> writer_cases() {
+  const std::string flat = source_path("scenarios/same_level_si.json");
+  const std::string golf = source_path("scenarios/golf_slice.json");  // drag and spin: numeric
+  std::vector<std::string> many{"summary"};
+  for (int i = 0; i < 10000; ++i) many.push_back(flat);  // ~5 MB of JSON Lines
+  const std::vector<std::string> mc{"montecarlo", flat, "--samples", "50", "--vary-normal", "launch.angle=40,2"};
+  const std::vector<std::string> mc_long{"montecarlo", golf, "--samples", "10000", "--vary-normal", "launch.angle=12,1"};
+  return {
+      {"Run", {"run", flat}, {"run", "--interval", "7.2e-5", flat}, "-o"},
+      {"Summary", {"summary", flat, golf}, many, "-o"},
+      {"Sweep", {"sweep", flat, "--vary", "launch.angle=10:80:1"}, {"sweep", flat, "--vary", "launch.angle=10:80:0.002"},
+       "-o"},
+      {"Aim", {"aim", flat, "--target", "50"}, {"aim", golf, "--target", "150"}, "-o", false},
+      {"Plot", {"plot", flat}, {"plot", flat, "--vary", "launch.angle=10:80:0.1"}, "-o"},
+      {"MontecarloSamplesOut", mc, mc_long, "--samples-out"},
+      {"MontecarloStatistics", mc, mc_long, "-o", false},
+  };
+}
+
+class WriterTest : public ::testing::TestWithParam<WriterCase> {};
+
+// The complete output of `args` written to a regular file.
+std::string reference_output(const WriterCase& c, const std::vector<std::string>& args) {
+  const TempDir d;
+  const fs::path ref = d.path / "ref";
+  const RunResult r = spawn_run(with(args, c.option, ref.string()));
+  EXPECT_EQ(r.rc, 0) << r.err;
+  return slurp(ref);
+}
+
+// A private copy of /dev/full (mknod needs root); empty when it cannot be made.
+fs::path make_full_device(const fs::path& dir) {
+  const fs::path p = dir / "full";
+  if (::mknod(p.c_str(), S_IFCHR | 0666, makedev(1, 7)) != 0) return {};
+  return p;
+}
+
+std::set<std::string> entries_of(const TempDir& d) {
+  const auto v = d.entries();
+  return {v.begin(), v.end()};
+}
+
+// (a) A FIFO: a reader gets the whole output, and the FIFO stays a FIFO.
+TEST_P(WriterTest, FifoGetsTheWholeOutputAndStaysAFifo) {
+  const WriterCase& c = GetParam();
+  const std::string expected = reference_output(c, c.args);
+  ASSERT_FALSE(expected.empty());
+  const TempDir d;
+  const fs::path fifo = d.path / "pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  std::string got;
+  std::atomic<bool> reader_done{false};
+  std::thread reader([&] {
+    const int fd = ::open(fifo.c_str(), O_RDONLY);  // blocks until traj opens the other end
+    if (fd >= 0) {
+      char buf[65536];
+      for (ssize_t n; (n = ::read(fd, buf, sizeof buf)) > 0;) got.append(buf, static_cast<std::size_t>(n));
+      ::close(fd);
+    }
+    reader_done = true;
+  });
+  const RunResult r = spawn_run(with(c.args, c.option, fifo.string()));
+  // Should traj never have opened the FIFO, release the reader (bounded: 10 s).
+  for (int i = 0; i < 1000 && !reader_done; ++i) {
+    const int fd = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
+    if (fd >= 0) ::close(fd);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  reader.join();
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(got.size(), expected.size());
+  EXPECT_TRUE(got == expected) << "the reader got different bytes";
+  EXPECT_TRUE(fs::is_fifo(fs::symlink_status(fifo))) << "the FIFO was replaced";
+  EXPECT_EQ(entries_of(d), std::set<std::string>{"pipe"});
+}
+
+// (b) A private /dev/full: exit 3, one line naming the file, nothing on stdout, the node kept.
+TEST_P(WriterTest, FullDeviceIsExit3AndTheNodeStays) {
+  const WriterCase& c = GetParam();
+  const TempDir d;
+  const fs::path full = make_full_device(d.path);
+  if (full.empty()) GTEST_SKIP() << "mknod needs root";
+  const RunResult r = spawn_run(with(c.args, c.option, full.string()));
+  EXPECT_EQ(r.rc, 3) << r.err;
+  EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
+  EXPECT_NE(r.err.find(full.string() + ": write error: No space left on device"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out.substr(0, 200);
+  EXPECT_TRUE(fs::is_character_file(fs::symlink_status(full))) << "the device node was replaced";
+  EXPECT_EQ(entries_of(d), std::set<std::string>{"full"});
+}
+
+// (c) Symlinks to devices are written through, never replaced: to the full
+// device (exit 3) and to /dev/null (exit 0).
+TEST_P(WriterTest, SymlinkToADeviceIsNotReplaced) {
+  const WriterCase& c = GetParam();
+  const TempDir d;
+  const fs::path to_null = d.path / "to_null";
+  fs::create_symlink("/dev/null", to_null);
+  const RunResult ok = spawn_run(with(c.args, c.option, to_null.string()));
+  EXPECT_EQ(ok.rc, 0) << ok.err;
+  ASSERT_TRUE(fs::is_symlink(to_null)) << "the symlink to /dev/null was replaced";
+  EXPECT_EQ(fs::read_symlink(to_null), "/dev/null");
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+
+  const fs::path full = make_full_device(d.path);
+  if (full.empty()) GTEST_SKIP() << "mknod needs root";
+  const fs::path to_full = d.path / "to_full";
+  fs::create_symlink(full, to_full);
+  const RunResult bad = spawn_run(with(c.args, c.option, to_full.string()));
+  EXPECT_EQ(bad.rc, 3) << bad.err;
+  EXPECT_NE(bad.err.find("No space left on device"), std::string::npos) << bad.err;
+  EXPECT_EQ(lines(bad.err).size(), 1u) << bad.err;
+  ASSERT_TRUE(fs::is_symlink(to_full)) << "the symlink to the full device was replaced";
+  EXPECT_EQ(fs::read_symlink(to_full), full);
+  EXPECT_TRUE(fs::is_character_file(fs::symlink_status(full)));
+  EXPECT_EQ(entries_of(d), (std::set<std::string>{"full", "to_full", "to_null"}));
+}
+
+// (d) SIGINT at several moments of a long run into a regular file that holds
+// an older output: afterwards no temporary is left, and the file holds either
+// the old content or the complete new output, never a part of it.
+TEST_P(WriterTest, InterruptLeavesTheOldOrTheCompleteFile) {
+  const WriterCase& c = GetParam();
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string complete = reference_output(c, c.long_args);
+  const double full = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_FALSE(complete.empty());
+  if (c.long_output) {
+    EXPECT_GT(complete.size(), 500'000u) << "not a long output";
+  }
+  const std::string old = "the previous output\n";
+  const TempDir d;
+  const fs::path target = d.path / "target";
+  int interrupted = 0, finished = 0;
+  constexpr int kTries = 6;
+  for (int i = 0; i < kTries; ++i) {
+    { std::ofstream(target, std::ios::binary) << old; }
+    const pid_t pid = spawn_with(with(c.long_args, c.option, target.string()), "/dev/null", "/dev/null");
+    ASSERT_GT(pid, 0);
+    const double at = full * (0.2 + 1.0 * i / kTries);  // from early in the run to about its end
+    std::this_thread::sleep_for(std::chrono::duration<double>(at));
+    kill(pid, SIGINT);
+    const int rc = wait_rc(pid);
+    if (rc == -SIGINT) {
+      ++interrupted;
+    } else {
+      EXPECT_EQ(rc, 0) << "neither interrupted nor finished, SIGINT at " << at << " s";
+      ++finished;
+    }
+    EXPECT_EQ(entries_of(d), std::set<std::string>{"target"}) << "left behind after SIGINT at " << at << " s";
+    const std::string now = slurp(target);
+    EXPECT_TRUE(now == old || now == complete)
+        << "partial output after SIGINT at " << at << " s: " << now.size() << " of " << complete.size() << " bytes";
+  }
+  EXPECT_EQ(interrupted + finished, kTries);
+  if (c.long_output) {
+    EXPECT_GT(interrupted, 0) << "no run was interrupted";
+  }
+  std::cout << c.name << ": " << interrupted << " runs interrupted, " << finished << " finished (full run " << full
+            << " s)\n";
+}
+
+// (e) A path under a regular file cannot be created, even by root: exit 3,
+// one line on stderr, nothing on stdout, the file untouched.
+TEST_P(WriterTest, UnwritableDirectoryIsExit3) {
+  const WriterCase& c = GetParam();
+  const TempDir d;
+  const fs::path file = d.path / "file.txt";
+  { std::ofstream(file) << "keep\n"; }
+  const fs::path out = file / "out";
+  const RunResult r = spawn_run(with(c.args, c.option, out.string()));
+  EXPECT_EQ(r.rc, 3) << r.err;
+  EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
+  EXPECT_NE(r.err.find(out.string() + ": cannot write: Not a directory"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out.substr(0, 200);
+  EXPECT_EQ(slurp(file), "keep\n");
+  EXPECT_EQ(entries_of(d), std::set<std::string>{"file.txt"});
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryWriter, WriterTest, ::testing::ValuesIn(writer_cases()),
+                         [](const ::testing::TestParamInfo<WriterCase>& i) { return i.param.name; });
+
+// A symlink to our own stdout (as /dev/stdout is) is written as stdout: into
+// the file stdout is redirected to, appended when stdout appends, and the
+// symlink stays. (A private link: the test must not risk /dev/stdout itself.)
+TEST(OutputSafetyTest, SymlinkToStdoutWritesToStdout) {
+  const std::vector<std::string> args{"run", source_path("scenarios/same_level_si.json")};
+  const RunResult expected = spawn_run(args);
+  ASSERT_EQ(expected.rc, 0) << expected.err;
+  const TempDir d;
+  const fs::path link = d.path / "stdout", out = d.path / "captured";
+  fs::create_symlink("/proc/self/fd/1", link);
+  { std::ofstream(out) << "first line\n"; }
+  const int rc = wait_rc(spawn_with(with(args, "-o", link.string()), out.string(), "/dev/null",
+                                    O_WRONLY | O_CREAT | O_APPEND));
+  EXPECT_EQ(rc, 0);
+  EXPECT_TRUE(slurp(out) == "first line\n" + expected.out) << "stdout did not get the output, appended";
+  EXPECT_TRUE(fs::is_symlink(link)) << "the symlink was replaced";
+  EXPECT_EQ(entries_of(d), (std::set<std::string>{"captured", "stdout"}));
+}
+
+// A symlink to a regular file: the file it points to gets the new output
+// (through a temporary beside it), and the symlink stays a symlink.
+TEST(OutputSafetyTest, SymlinkToRegularFileReplacesTheTargetOnly) {
+  const std::vector<std::string> args{"summary", source_path("scenarios/same_level_si.json")};
+  const RunResult expected = spawn_run(args);
+  ASSERT_EQ(expected.rc, 0) << expected.err;
+  const TempDir d;
+  fs::create_directory(d.path / "data");
+  const fs::path target = d.path / "data" / "out.json", link = d.path / "link";
+  { std::ofstream(target) << "old\n"; }
+  fs::create_symlink("data/out.json", link);
+  const RunResult r = spawn_run(with(args, "-o", link.string()));
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(fs::read_symlink(link), "data/out.json");
+  EXPECT_EQ(slurp(target), expected.out);
+  EXPECT_EQ(entries_of(d), (std::set<std::string>{"data", "link"}));
+  EXPECT_EQ(fs::directory_iterator(d.path / "data")->path().filename(), "out.json");
+  // A dangling symlink creates its target.
+  fs::remove(target);
+  const RunResult again = spawn_run(with(args, "-o", link.string()));
+  EXPECT_EQ(again.rc, 0) << again.err;
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(slurp(target), expected.out);
 }
 
 }  // namespace
