@@ -3,7 +3,6 @@
 // of maximum range. The math is traj::aim_angle/aim_speed/max_range in the
 // core; this file parses the target and prints the answer in the scenario's units.
 #include <cmath>
-#include <iterator>
 #include <memory>
 #include <numbers>
 
@@ -31,15 +30,6 @@ struct AimCliOptions {
   std::string output;
 };
 
-void num(std::string& out, std::string_view key, double v) {
-  fmt::format_to(std::back_inserter(out), ",\"{}\":", key);
-  if (std::isfinite(v)) {
-    fmt::format_to(std::back_inserter(out), "{}", v == 0.0 ? 0.0 : v);
-  } else {
-    out += "null";
-  }
-}
-
 AimTarget parse_target(const std::string& text, const io::Scenario& s) {
   std::vector<double> v;
   std::size_t pos = 0;
@@ -65,17 +55,33 @@ AimTarget parse_target(const std::string& text, const io::Scenario& s) {
   return t;
 }
 
-void impact_fields(std::string& out, const io::Scenario& s, const Summary& f) {
+// time_of_flight, impact {x, y, z, speed, angle_deg}, apex_height: the flight that answers.
+void impact_fields(io::JsonWriter& j, const io::Scenario& s, const Summary& f) {
   const auto len = [&](double m) { return io::from_si(m, io::Dim::length, s.units); };
-  num(out, "time_of_flight", f.time_of_flight);
-  out += ",\"impact\":{";
-  fmt::format_to(std::back_inserter(out), "\"x\":{}", len(f.impact.x[0]) == 0.0 ? 0.0 : len(f.impact.x[0]));
-  num(out, "y", len(f.impact.x[1]));
-  num(out, "z", len(f.impact.x[2]));
-  num(out, "speed", io::from_si(velocity(f.impact.x).norm(), io::Dim::speed, s.units));
-  num(out, "angle_deg", impact_angle_deg(velocity(f.impact.x)));
-  out += '}';
-  num(out, "apex_height", len(f.apex.x[1]));
+  j.field("time_of_flight", f.time_of_flight);
+  j.key("impact").begin_object();
+  j.field("x", len(f.impact.x[0]));
+  j.field("y", len(f.impact.x[1]));
+  j.field("z", len(f.impact.x[2]));
+  j.field("speed", io::from_si(velocity(f.impact.x).norm(), io::Dim::speed, s.units));
+  j.field("angle_deg", impact_angle_deg(velocity(f.impact.x)));
+  j.end_object();
+  j.field("apex_height", len(f.apex.x[1]));
+}
+
+std::string unreachable_message(const io::Scenario& s, const AimTarget& t, const AimResult& r, bool by_speed) {
+  const auto len = [&](double m) { return io::from_si(m, io::Dim::length, s.units); };
+  const std::string_view lu = io::unit_symbol(io::Dim::length, s.units);
+  if (by_speed) {
+    return fmt::format("unreachable: no speed up to {:.1f} {} at {:.1f}° lands on the target (best {:.1f} {})",
+                       io::from_si(r.speed_tried, io::Dim::speed, s.units), io::unit_symbol(io::Dim::speed, s.units),
+                       launch_polar(s.problem).angle * kDeg, len(r.max_range), lu);
+  }
+  if (r.max_range > 0.0) {
+    return fmt::format("unreachable: maximum range at this speed is {:.1f} {} at {:.1f}°", len(r.max_range), lu,
+                       r.max_range_angle * kDeg);
+  }
+  return fmt::format("unreachable: the target height {:.1f} {} is above every apex at this speed", len(t.y), lu);
 }
 
 int run(const AimCliOptions& o) {
@@ -88,22 +94,23 @@ int run(const AimCliOptions& o) {
   ao.force_numeric = o.input.options_for(s, 0.0).force_numeric;
   ao.miss_tol = io::to_si(o.miss_tol, io::Dim::length, s.units);
 
-  std::string out = "{\"name\":";
-  io::append_json_string(out, s.name);
-  fmt::format_to(std::back_inserter(out), ",\"units\":\"{}\"", io::to_string(s.units));
+  std::string out;
+  io::JsonWriter j(out);
+  j.begin_object().field("name", s.name).field("units", io::to_string(s.units));
   if (o.max_range) {
     if (!o.target.empty()) throw io::InputError("--max-range and --target: give one");
     try {
       const MaxRange m = max_range(s.problem, ao);
-      out += ",\"status\":\"max_range\"";
-      num(out, "angle_deg", m.angle * kDeg);
-      num(out, "range", len(m.range));
-      num(out, "speed", spd(launch_polar(s.problem).speed));
-      impact_fields(out, s, m.flight);
+      j.field("status", "max_range");
+      j.field("angle_deg", m.angle * kDeg);
+      j.field("range", len(m.range));
+      j.field("speed", spd(launch_polar(s.problem).speed));
+      impact_fields(j, s, m.flight);
     } catch (const std::domain_error&) {
-      out += ",\"status\":\"unreachable\",\"message\":\"no elevation reaches the target plane\"";
+      j.field("status", "unreachable").field("message", "no elevation reaches the target plane");
     }
-    out += "}\n";
+    j.end_object();
+    out += '\n';
     write_output(o.output, out);
     return kOk;
   }
@@ -112,45 +119,30 @@ int run(const AimCliOptions& o) {
   const bool by_speed = o.solve == "speed";
   const AimResult r = by_speed ? aim_speed(s.problem, t, ao) : aim_angle(s.problem, t, ao);
 
-  fmt::format_to(std::back_inserter(out), ",\"solve\":\"{}\",\"target\":{{\"x\":{}", o.solve, len(t.x));
-  num(out, "y", len(t.y));
-  if (t.z) num(out, "z", len(*t.z));
-  out += '}';
-  fmt::format_to(std::back_inserter(out), ",\"status\":\"{}\"", r.reachable ? "hit" : "unreachable");
-  if (!r.reachable) {
-    std::string msg;
-    const std::string_view lu = io::unit_symbol(io::Dim::length, s.units);
-    if (by_speed) {
-      msg = fmt::format("unreachable: no speed up to {:.1f} {} at {:.1f}° lands on the target (best {:.1f} {})",
-                        spd(r.speed_tried), io::unit_symbol(io::Dim::speed, s.units),
-                        launch_polar(s.problem).angle * kDeg, len(r.max_range), lu);
-    } else if (r.max_range > 0.0) {
-      msg = fmt::format("unreachable: maximum range at this speed is {:.1f} {} at {:.1f}°", len(r.max_range), lu,
-                        r.max_range_angle * kDeg);
-    } else {
-      msg = fmt::format("unreachable: the target height {:.1f} {} is above every apex at this speed", len(t.y), lu);
-    }
-    out += ",\"message\":";
-    io::append_json_string(out, msg);
+  j.field("solve", o.solve);
+  j.key("target").begin_object().field("x", len(t.x)).field("y", len(t.y));
+  if (t.z) j.field("z", len(*t.z));
+  j.end_object();
+  j.field("status", r.reachable ? "hit" : "unreachable");
+  if (!r.reachable) j.field("message", unreachable_message(s, t, r, by_speed));
+  j.key("solutions").begin_array();
+  for (const AimSolution& a : r.solutions) {
+    j.begin_object();
+    j.field("arc", a.arc);
+    j.field("angle_deg", a.angle * kDeg);
+    j.field("azimuth_deg", a.azimuth * kDeg);
+    j.field("speed", spd(a.speed));
+    j.field("miss", len(a.miss));
+    impact_fields(j, s, a.flight);
+    j.end_object();
   }
-  out += ",\"solutions\":[";
-  for (std::size_t i = 0; i < r.solutions.size(); ++i) {
-    const AimSolution& a = r.solutions[i];
-    if (i) out += ',';
-    fmt::format_to(std::back_inserter(out), "{{\"arc\":\"{}\"", a.arc);
-    num(out, "angle_deg", a.angle * kDeg);
-    num(out, "azimuth_deg", a.azimuth * kDeg);
-    num(out, "speed", spd(a.speed));
-    num(out, "miss", len(a.miss));
-    impact_fields(out, s, a.flight);
-    out += '}';
-  }
-  out += ']';
+  j.end_array();
   if (!by_speed) {
-    num(out, "max_range", len(r.max_range));
-    num(out, "max_range_angle_deg", r.max_range_angle * kDeg);
+    j.field("max_range", len(r.max_range));
+    j.field("max_range_angle_deg", r.max_range_angle * kDeg);
   }
-  out += "}\n";
+  j.end_object();
+  out += '\n';
   write_output(o.output, out);
   return kOk;
 }

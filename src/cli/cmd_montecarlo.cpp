@@ -6,10 +6,9 @@
 // (statistics are computed in sample order from the values as printed).
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <memory>
-#include <numbers>
 #include <optional>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -91,8 +90,8 @@ Shard parse_shard(const std::string& text) {
   return s;
 }
 
-// Statistics of the impact records, in sample order.
-void append_statistics(std::string& out, std::vector<io::SampleRecord>& recs, std::uint64_t failed) {
+// Statistics of the impact records, in sample order, into the object `j` has open.
+void statistics_fields(io::JsonWriter& j, std::vector<io::SampleRecord>& recs, std::uint64_t failed) {
   std::sort(recs.begin(), recs.end(), [](const auto& a, const auto& b) { return a.sample < b.sample; });
   std::vector<double> range, drift, apex, tof, speed, ix, iz;
   std::uint64_t other = 0;
@@ -109,49 +108,22 @@ void append_statistics(std::string& out, std::vector<io::SampleRecord>& recs, st
     ix.push_back(r.impact_x);
     iz.push_back(r.impact_z);
   }
-  auto n = [&](double v) {
-    if (std::isfinite(v)) {
-      fmt::format_to(std::back_inserter(out), "{}", v == 0.0 ? 0.0 : v);
-    } else {
-      out += "null";
-    }
-  };
-  fmt::format_to(std::back_inserter(out), "\"samples\":{},\"impacts\":{},\"not_impact\":{},\"failed\":{}",
-                 recs.size() + failed, range.size(), other, failed);
+  j.field("samples", recs.size() + failed).field("impacts", range.size()).field("not_impact", other);
+  j.field("failed", failed);
   const std::pair<const char*, const std::vector<double>*> fields[] = {
       {"range", &range}, {"drift", &drift}, {"apex", &apex}, {"time_of_flight", &tof}, {"impact_speed", &speed}};
   for (const auto& [name, v] : fields) {
-    const Spread s = spread(*v);
-    fmt::format_to(std::back_inserter(out), ",\"{}\":{{\"mean\":", name);
-    n(s.mean);
-    out += ",\"stddev\":";
-    n(s.stddev);
-    out += ",\"min\":";
-    n(s.min);
-    out += ",\"p05\":";
-    n(s.p05);
-    out += ",\"p50\":";
-    n(s.p50);
-    out += ",\"p95\":";
-    n(s.p95);
-    out += ",\"max\":";
-    n(s.max);
-    out += '}';
+    const Spread sp = spread(*v);
+    j.key(name).begin_object();
+    j.field("mean", sp.mean).field("stddev", sp.stddev).field("min", sp.min);
+    j.field("p05", sp.p05).field("p50", sp.p50).field("p95", sp.p95).field("max", sp.max);
+    j.end_object();
   }
   const Ellipse e = dispersion_ellipse(ix, iz);
-  out += ",\"dispersion\":{\"cov_xx\":";
-  n(e.cov_aa);
-  out += ",\"cov_zz\":";
-  n(e.cov_bb);
-  out += ",\"cov_xz\":";
-  n(e.cov_ab);
-  out += ",\"major\":";
-  n(e.major);
-  out += ",\"minor\":";
-  n(e.minor);
-  out += ",\"angle_deg\":";
-  n(e.angle * 180.0 / std::numbers::pi);
-  out += "}}\n";
+  j.key("dispersion").begin_object();
+  j.field("cov_xx", e.cov_aa).field("cov_zz", e.cov_bb).field("cov_xz", e.cov_ab);
+  j.field("major", e.major).field("minor", e.minor).field("angle_deg", e.angle * 180.0 / std::numbers::pi);
+  j.end_object();
 }
 
 int merge(const McOptions& o) {
@@ -179,8 +151,12 @@ int merge(const McOptions& o) {
       throw io::InputError(fmt::format("--merge: sample {} appears twice (overlapping shards?)", recs[i].sample));
     }
   }
-  std::string out = fmt::format("{{\"merged\":{},\"units\":\"{}\",", o.merge.size(), units.empty() ? "si" : units);
-  append_statistics(out, recs, failed);
+  std::string out;
+  io::JsonWriter j(out);
+  j.begin_object().field("merged", o.merge.size()).field("units", units.empty() ? "si" : units);
+  statistics_fields(j, recs, failed);
+  j.end_object();
+  out += '\n';
   write_output(o.output, out);
   return kOk;
 }
@@ -290,11 +266,13 @@ int run(const McOptions& o) {
   ordered_parallel<Draw, Drawn>(resolve_jobs(o.jobs), produce, work, consume);
   progress.finish();
 
-  std::string out = "{\"name\":";
-  io::append_json_string(out, base.name);
-  fmt::format_to(std::back_inserter(out), ",\"units\":\"{}\",\"seed\":{},\"shard\":\"{}/{}\",", units, o.seed,
-                 shard.k, shard.m);
-  append_statistics(out, recs, failed);
+  std::string out;
+  io::JsonWriter j(out);
+  j.begin_object().field("name", base.name).field("units", units).field("seed", o.seed);
+  j.field("shard", fmt::format("{}/{}", shard.k, shard.m));
+  statistics_fields(j, recs, failed);
+  j.end_object();
+  out += '\n';
   if (samples_out) samples_out->commit();
   write_output(o.output, out);
   return failed > 0 ? kSomeFailed : kOk;

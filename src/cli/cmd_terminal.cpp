@@ -13,6 +13,7 @@
 #include "output.hpp"
 #include "traj/io/error.hpp"
 #include "traj/io/units.hpp"
+#include "traj/io/writers.hpp"
 #include "traj/terminal.hpp"
 
 namespace traj::cli {
@@ -80,8 +81,10 @@ int run(const TerminalOptions& o) {
     fmt::format_to(std::back_inserter(out), "terminal_velocity,unit,mph,km_h\n{},{},{},{}\n", sys,
                    io::unit_symbol(Dim::speed, u), vt / 0.44704, vt * 3.6);
   } else {
-    fmt::format_to(std::back_inserter(out), "{{\"terminal_velocity\":{},\"unit\":\"{}\",\"mph\":{},\"km_h\":{}}}\n",
-                   sys, io::unit_symbol(Dim::speed, u), vt / 0.44704, vt * 3.6);
+    io::JsonWriter j(out);
+    j.begin_object().field("terminal_velocity", sys).field("unit", io::unit_symbol(Dim::speed, u));
+    j.field("mph", vt / 0.44704).field("km_h", vt * 3.6).end_object();
+    out += '\n';
   }
   write_output("", out);
   return kOk;

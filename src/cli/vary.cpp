@@ -151,20 +151,8 @@ void append_value_fields(std::string& out, const std::vector<double>& values) {
   for (double v : values) fmt::format_to(std::back_inserter(out), "{},", v == 0.0 ? 0.0 : v);
 }
 
-void append_with_values(std::string& out, const std::vector<std::string>& paths, const std::vector<double>& values,
-                        std::string_view body) {
-  out += '{';
-  for (std::size_t i = 0; i < paths.size(); ++i) {
-    io::append_json_string(out, paths[i]);
-    fmt::format_to(std::back_inserter(out), ":{},", values[i] == 0.0 ? 0.0 : values[i]);
-  }
-  out.append(body.substr(1));
-}
-
 bool summarize_point(std::string& out, const io::Varier& v, const ScenarioInput& in, const std::vector<double>& values,
                      std::size_t index, bool csv, Summary* sum_out, io::Scenario& s) {
-  thread_local std::string body;
-  body.clear();
   std::string error;
   try {
     v.apply(values, s);
@@ -180,8 +168,7 @@ bool summarize_point(std::string& out, const io::Varier& v, const ScenarioInput&
       append_value_fields(out, values);
       io::append_summary_csv(out, s, sum);
     } else {
-      io::append_summary_json(body, s, sum);
-      append_with_values(out, v.paths(), values, body);
+      io::append_summary_json(out, s, sum, v.paths(), values);
     }
     return true;
   }
@@ -191,10 +178,7 @@ bool summarize_point(std::string& out, const io::Varier& v, const ScenarioInput&
     e.error = error;
     io::append_error_csv(out, e);
   } else {
-    fmt::format_to(std::back_inserter(body), "{{\"index\":{},\"status\":\"error\",\"error\":", index);
-    io::append_json_string(body, error);
-    body += "}\n";
-    append_with_values(out, v.paths(), values, body);
+    io::append_point_error_json(out, v.paths(), values, index, error);
   }
   return false;
 }

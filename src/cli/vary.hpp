@@ -37,9 +37,6 @@ io::Varier load_varier(const std::string& path, const ScenarioInput& in, const s
 // "launch.angle,wind.2," (each path a CSV column, then the summary header's).
 void append_value_header(std::string& out, const std::vector<std::string>& paths);
 void append_value_fields(std::string& out, const std::vector<double>& values);
-// {"launch.angle":5,"wind.2":1,  followed by the rest of a JSON object `body` without its '{'.
-void append_with_values(std::string& out, const std::vector<std::string>& paths, const std::vector<double>& values,
-                        std::string_view body);
 
 // Runs and formats one varied point: a summary row/line or an error record.
 // Returns false when the point is invalid (the record says why).
