@@ -185,6 +185,9 @@ int run(const McOptions& o) {
   const io::Varier varier = load_varier(o.input.files.empty() ? "" : o.input.files[0], o.input, paths);
   const io::Scenario& base = varier.base();
   const bool json_samples = o.samples_format == "json";
+  // Both outputs open before any sample is drawn: an unwritable -o fails
+  // (exit 3) before the samples file is written.
+  Output stats_out(o.output);
   std::optional<Output> samples_out;
   if (!o.samples_out.empty()) {
     samples_out.emplace(o.samples_out);
@@ -273,8 +276,9 @@ int run(const McOptions& o) {
   statistics_fields(j, recs, failed);
   j.end_object();
   out += '\n';
+  stats_out.write(out);
   if (samples_out) samples_out->commit();
-  write_output(o.output, out);
+  stats_out.commit();
   return failed > 0 ? kSomeFailed : kOk;
 }
 

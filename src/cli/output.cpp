@@ -116,6 +116,7 @@ Output::Output(const std::string& path) : path_(path) {
     }
   }
   own_fd_ = true;
+  if (exists) ::fchmod(fd_, st.st_mode & 07777);  // the replacement keeps the file's permissions
 }
 
 Output::~Output() {

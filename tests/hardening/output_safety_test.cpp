@@ -498,5 +498,31 @@ TEST(OutputSafetyTest, SymlinkToRegularFileReplacesTheTargetOnly) {
   EXPECT_EQ(slurp(target), expected.out);
 }
 
+// montecarlo opens -o before it draws: an unwritable -o (exit 3) leaves no samples file either.
+TEST(OutputSafetyTest, MontecarloUnwritableOutputWritesNoSamples) {
+  const TempDir d;
+  const fs::path file = d.path / "file.txt";
+  { std::ofstream(file) << "keep\n"; }
+  const RunResult r = spawn_run({"montecarlo", source_path("scenarios/same_level_si.json"), "--samples", "50",
+                                 "--vary-normal", "launch.angle=40,2", "--samples-out", (d.path / "samples.jsonl").string(),
+                                 "-o", (file / "stats.json").string()});
+  EXPECT_EQ(r.rc, 3) << r.err;
+  EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
+  EXPECT_NE(r.err.find("stats.json: cannot write: Not a directory"), std::string::npos) << r.err;
+  EXPECT_EQ(entries_of(d), std::set<std::string>{"file.txt"});
+}
+
+// Replacing a regular file keeps its permissions (the temporary gets them before the rename).
+TEST(OutputSafetyTest, ReplacedFileKeepsItsPermissions) {
+  const TempDir d;
+  const fs::path out = d.path / "private.csv";
+  { std::ofstream(out) << "old\n"; }
+  fs::permissions(out, fs::perms::owner_read | fs::perms::owner_write);
+  const RunResult r = spawn_run({"run", source_path("scenarios/same_level_si.json"), "-o", out.string()});
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(fs::status(out).permissions(), fs::perms::owner_read | fs::perms::owner_write);
+  EXPECT_NE(slurp(out), "old\n");
+}
+
 }  // namespace
 }  // namespace traj::test
