@@ -217,7 +217,7 @@ TEST(MagnusTest, ScenarioSpinUnits) {
 
 // The core reports S at launch and the C_D model in its summary, so writers compute no physics.
 TEST(MagnusTest, SummaryCarriesLaunchSpinFactorAndCdModel) {
-  const io::Scenario s = parse(R"({"rate":400})");
+  const io::Scenario s = parse(R"({"rate":400,"model":"sawicki"})");
   const Summary sum = solve(s.problem, {}, nullptr);
   ASSERT_TRUE(sum.launch_spin_factor);
   EXPECT_NEAR(*sum.launch_spin_factor, 0.037 * 400 / 40, 1e-15);
@@ -231,7 +231,7 @@ TEST(MagnusTest, SummaryCarriesLaunchSpinFactorAndCdModel) {
   EXPECT_FALSE(sn.terminal_velocity);  // C_D follows the spin: no single terminal speed
   n.problem.spin->use_model_cd = false;
   EXPECT_FALSE(solve(n.problem, {}, nullptr).cd_model);
-  EXPECT_FALSE(solve(parse(R"({"rate":400})").problem, {}, nullptr).terminal_velocity);
+  EXPECT_FALSE(solve(parse(R"({"rate":400,"model":"sawicki"})").problem, {}, nullptr).terminal_velocity);
   Problem plain = s.problem;
   plain.spin.reset();
   EXPECT_FALSE(solve(plain, {}, nullptr).launch_spin_factor);
