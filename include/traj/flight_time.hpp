@@ -25,8 +25,8 @@ double simulated_time_bound(const Problem& p, bool closed_form);
 // apex is then at most that speed's vacuum height. Down: a fall from rest
 // from that apex at the terminal speed of the lightest mass in the densest
 // air the flight meets (quadratic drag: t = (v_t/g) acosh(exp(g H / v_t^2)),
-// never shorter than the vacuum fall). Times two, plus 10 s; times four
-// when spin lift can hold the body up.
+// never shorter than the vacuum fall). With spin, gravity is lessened by the
+// lift at launch (up to 90 % of the weight). Times two, plus 10 s.
 double default_max_time(const Problem& p);
 
 // The default solver.max_steps: 10^6 for the adaptive methods (a flight

@@ -203,6 +203,8 @@ int run(const McOptions& o) {
     return true;
   };
   const std::string units(io::to_string(base.units));
+  Warnings warnings;
+  warnings.settings(base);
   auto work = [&](const Draw& d, Drawn& out) {
     thread_local io::Scenario s;
     io::SampleRecord& r = out.rec;
@@ -220,6 +222,7 @@ int run(const McOptions& o) {
       SolveOptions so = o.input.options_for(s, 0.0);
       so.interval = 0.0;
       const Summary sum = solve(s.problem, so, nullptr);
+      warnings.result(s, sum);
       const auto len = [&](double m) { return io::from_si(m, io::Dim::length, s.units); };
       const Vec3 off = position(sum.impact.x) - s.problem.launch.position;
       r.status = std::string(to_string(sum.status));
@@ -279,7 +282,7 @@ int run(const McOptions& o) {
   stats_out.write(out);
   if (samples_out) samples_out->commit();
   stats_out.commit();
-  return failed > 0 ? kSomeFailed : kOk;
+  return warnings.exit_code(failed);
 }
 
 }  // namespace

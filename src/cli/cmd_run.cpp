@@ -26,6 +26,8 @@ int run(const RunOptions& o) {
     io::check_row_count(s, o.input.options_for(s, o.interval).interval, origin);
   }
   const bool several = scenarios.size() > 1;
+  Warnings warnings;
+  for (const auto& s : scenarios) warnings.settings(s);
   std::string out;
   if (o.format == "csv") {
     // One header for all; with several scenarios a trailing "scenario" column tells them apart.
@@ -33,8 +35,9 @@ int run(const RunOptions& o) {
     for (const auto& s : scenarios) cols.merge(io::Columns::of(s));
     out = io::trajectory_csv_header(cols, several);
     for (const auto& s : scenarios) {
-      solve(s.problem, o.input.options_for(s, o.interval),
-            [&](const Sample& row) { io::append_trajectory_csv_row(out, s, cols, row, several); });
+      const Summary sum = solve(s.problem, o.input.options_for(s, o.interval),
+                                [&](const Sample& row) { io::append_trajectory_csv_row(out, s, cols, row, several); });
+      warnings.result(s, sum);
     }
   } else {
     for (const auto& s : scenarios) {
@@ -42,10 +45,11 @@ int run(const RunOptions& o) {
       const Summary sum =
           solve(s.problem, o.input.options_for(s, o.interval), [&](const Sample& row) { rows.push_back(row); });
       io::append_run_json(out, s, sum, rows);
+      warnings.result(s, sum);
     }
   }
   write_output(o.output, out);
-  return kOk;
+  return warnings.exit_code(0);
 }
 }  // namespace
 

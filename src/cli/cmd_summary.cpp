@@ -67,6 +67,7 @@ int run(const SummaryOptions& o) {
       reader.reset();
     }
   };
+  Warnings warnings;
   auto work = [&](const io::Document& d, Result& r) {
     thread_local std::vector<io::BatchEntry> entries;
     entries.clear();
@@ -86,6 +87,8 @@ int run(const SummaryOptions& o) {
         SolveOptions so = o.input.options_for(*e.scenario, 0.0);
         so.interval = 0.0;  // no samples needed
         const Summary sum = solve(e.scenario->problem, so, nullptr);
+        warnings.settings(*e.scenario);
+        warnings.result(*e.scenario, sum);
         if (csv) {
           io::append_summary_csv(r.text, *e.scenario, sum);
         } else {
@@ -136,7 +139,7 @@ int run(const SummaryOptions& o) {
   if (held) throw io::InputError(held->first_error);
   if (csv && !header_written) out.write(io::summary_csv_header());
   out.commit();
-  return failed > 0 ? kSomeFailed : kOk;
+  return warnings.exit_code(failed);
 }
 }  // namespace
 

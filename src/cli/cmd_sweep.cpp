@@ -52,6 +52,8 @@ int run(const SweepOptions& o) {
     out.write(h);
   }
   std::size_t next = 0, failed = 0;
+  Warnings warnings;
+  warnings.settings(varier.base());
   Progress progress(total);
   auto produce = [&](Point& p) {
     if (next == total) return false;
@@ -63,7 +65,9 @@ int run(const SweepOptions& o) {
     thread_local io::Scenario scratch;
     grid.point(p.index, values);
     r.text.clear();
-    r.failed = !summarize_point(r.text, varier, o.input, values, p.index, csv, nullptr, scratch);
+    Summary sum;
+    r.failed = !summarize_point(r.text, varier, o.input, values, p.index, csv, &sum, scratch);
+    if (!r.failed) warnings.result(scratch, sum);
   };
   auto consume = [&](Row& r) {
     failed += r.failed;
@@ -73,7 +77,7 @@ int run(const SweepOptions& o) {
   ordered_parallel<Point, Row>(resolve_jobs(o.jobs), produce, work, consume);
   progress.finish();
   out.commit();
-  return failed > 0 ? kSomeFailed : kOk;
+  return warnings.exit_code(failed);
 }
 
 }  // namespace

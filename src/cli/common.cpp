@@ -1,11 +1,13 @@
 #include "common.hpp"
 
+#include <cstdio>
 #include <string>
 #include <utility>
 
 #include <fmt/format.h>
 
 #include "traj/io/error.hpp"
+#include "traj/io/limits.hpp"
 
 namespace traj::cli {
 
@@ -55,6 +57,37 @@ SolveOptions ScenarioInput::options_for(const io::Scenario& s, double interval_o
   o.interval = interval_override > 0.0 ? interval_override : (s.interval > 0.0 ? s.interval : io::default_interval(s));
   o.force_numeric = solver == SolverChoice::numeric || (solver == SolverChoice::automatic && s.force_numeric);
   return o;
+}
+
+Warnings::~Warnings() {
+  if (settings_ > kShown) std::fprintf(stderr, "traj: warning: %zu more settings with no effect\n", settings_ - kShown);
+  if (incomplete_ > kShown) std::fprintf(stderr, "traj: warning: %zu more incomplete runs\n", incomplete_ - kShown);
+}
+
+void Warnings::line(std::size_t& count, const std::string& text) {
+  const std::lock_guard<std::mutex> lock(m_);
+  if (++count <= kShown) std::fprintf(stderr, "traj: warning: %s\n", io::one_line(text).c_str());
+}
+
+void Warnings::settings(const io::Scenario& s) {
+  for (const std::string& w : s.warnings) line(settings_, fmt::format("{}: {}", s.source, w));
+}
+
+bool Warnings::result(const io::Scenario& s, const Summary& sum) {
+  const std::optional<std::string> why = io::incomplete_reason(s, sum);
+  if (!why) return false;
+  line(incomplete_, fmt::format("{}: {}: incomplete ({}): {}", s.source, s.name, to_string(sum.status), *why));
+  return true;
+}
+
+std::size_t Warnings::incomplete() const {
+  const std::lock_guard<std::mutex> lock(m_);
+  return incomplete_;
+}
+
+int Warnings::exit_code(std::size_t failed) const {
+  if (failed > 0) return kSomeFailed;
+  return incomplete() > 0 ? kIncomplete : kOk;
 }
 
 }  // namespace traj::cli

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
+#include "forces/magnus.hpp"
 #include "traj/terminal.hpp"
 #include "traj/vacuum.hpp"
 
@@ -23,6 +25,26 @@ double rocket_estimate(const Problem& p) {
   const double coast_up = vb / p.gravity;
   const double fall = std::sqrt(2.0 * (hb + 0.5 * vb * coast_up) / p.gravity);
   return tb + coast_up + fall;
+}
+
+// The largest part of the weight spin lift can carry, at the launch speed
+// and spin in the densest air (0.9 at most: lift that beats gravity keeps
+// the bound finite and the run then says it stopped at the default limit).
+double lift_fraction(const Problem& p) {
+  if (!p.spin) return 0.0;
+  const SpinDef& s = *p.spin;
+  const double v = p.launch.velocity.norm(), r = 0.5 * p.body.diameter, w = std::fabs(s.rate);
+  const double rho = p.atmosphere.at(std::min(0.0, p.target.height)).density;
+  double lift = 0.0;  // N
+  if (std::holds_alternative<KuttaSphereLift>(s.model)) {
+    lift = rho * std::numbers::pi * std::numbers::pi * r * r * r * w * v;
+  } else if (std::holds_alternative<KuttaCylinderLift>(s.model)) {
+    lift = 2.0 * std::numbers::pi * rho * p.body.length * r * r * w * v;
+  } else if (v > 0.0) {
+    lift = 0.5 * rho * v * v * p.body.area * lift_coefficient(s.model, spin_factor(r, w, v));
+  }
+  const double f = lift / (p.body.mass * p.gravity);
+  return std::isfinite(f) ? std::clamp(f, 0.0, 0.9) : 0.9;
 }
 
 }  // namespace
@@ -47,7 +69,7 @@ double simulated_time_bound(const Problem& p, bool closed_form) {
 }
 
 double default_max_time(const Problem& p) {
-  const double g = p.gravity;
+  const double g = p.gravity * (1.0 - lift_fraction(p));  // spin lift may carry part of the weight
   double up = std::max(p.launch.velocity.y(), 0.0);  // m/s, the fastest upward speed
   double burn = 0.0;                                 // s
   double lightest = p.body.mass;                     // kg
@@ -78,7 +100,7 @@ double default_max_time(const Problem& p) {
       down = std::max(down, fall);
     }
   }
-  const double factor = p.spin ? 4.0 : 2.0;
+  const double factor = 2.0;
   const double t = factor * (burn + up / g + down) + 10.0;
   return std::isfinite(t) ? t : std::numeric_limits<double>::max();
 }

@@ -29,4 +29,25 @@ void check_row_count(const Scenario& s, double interval, std::string_view origin
                                analytic ? "raise the interval" : "raise the interval or lower solver.max_time"));
 }
 
+std::optional<std::string> incomplete_reason(const Scenario& s, const Summary& sum) {
+  const SolverDef& solver = s.problem.solver;
+  const double t = sum.time_of_flight;
+  switch (sum.status) {
+    case Status::max_time:
+      if (s.explicit_max_time) return std::nullopt;
+      return fmt::format("stopped at the default solver.max_time {:g} s before reaching the ground (set solver.max_time "
+                         "to fly longer)",
+                         solver.max_time);
+    case Status::max_steps:
+      if (s.explicit_max_steps) return std::nullopt;
+      return fmt::format("stopped after the default solver.max_steps {} at t = {:g} s (the flight is stiff or "
+                         "loops; set solver.max_steps, or solver.method)",
+                         solver.max_steps, t);
+    case Status::step_underflow:
+      return fmt::format("the step size fell below solver.min_step {:g} s at t = {:g} s", solver.min_step, t);
+    case Status::non_finite: return fmt::format("the state became non-finite at t = {:g} s", t);
+    default: return std::nullopt;
+  }
+}
+
 }  // namespace traj::io

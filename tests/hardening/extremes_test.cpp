@@ -29,8 +29,6 @@ nlohmann::json run_all(const Extreme& e) {
   nlohmann::json summary;
   const auto start = std::chrono::steady_clock::now();
   const RunResult s = run_traj({"summary", "-"}, e.scenario);
-  EXPECT_EQ(s.rc, 0) << s.err;
-  EXPECT_TRUE(s.err.empty()) << s.err;
   const auto js = json_lines(s.out);
   if (js.size() != 1) {
     ADD_FAILURE() << s.out;
@@ -38,22 +36,34 @@ nlohmann::json run_all(const Extreme& e) {
   }
   summary = js[0];
   const std::string status = summary.value("status", "");
+  // A run that could not finish says so: exit 5 and one warning line (README "Exit codes").
+  const bool incomplete = status == "non_finite" || status == "step_underflow" ||
+                          (status == "max_steps" && std::string(e.scenario).find("max_steps") == std::string::npos) ||
+                          (status == "max_time" && std::string(e.scenario).find("max_time") == std::string::npos);
+  const int want = incomplete ? 5 : 0;
+  EXPECT_EQ(s.rc, want) << s.err;
+  if (incomplete) {
+    EXPECT_NE(s.err.find("traj: warning: -: "), std::string::npos) << s.err;
+    EXPECT_EQ(lines(s.err).size(), 1u) << s.err;
+  } else {
+    EXPECT_TRUE(s.err.empty()) << s.err;
+  }
   EXPECT_NE(std::find(e.statuses.begin(), e.statuses.end(), status), e.statuses.end()) << "status " << status;
   const bool degraded = status == "non_finite";
   expect_finite_json(summary, degraded, "summary");
 
   const RunResult csv = run_traj({"summary", "--format", "csv", "-"}, e.scenario);
-  EXPECT_EQ(csv.rc, 0) << csv.err;
+  EXPECT_EQ(csv.rc, want) << csv.err;
   EXPECT_EQ(lines(csv.out).size(), 2u);
   EXPECT_EQ(csv.out.find("nan"), std::string::npos) << csv.out;
   EXPECT_EQ(csv.out.find("inf"), std::string::npos) << csv.out;
 
   const RunResult rc = run_traj({"run", "-"}, e.scenario);
-  EXPECT_EQ(rc.rc, 0) << rc.err;
+  EXPECT_EQ(rc.rc, want) << rc.err;
   EXPECT_GE(expect_finite_csv(rc.out, degraded), 1u);
 
   const RunResult rj = run_traj({"run", "--format", "json", "-"}, e.scenario);
-  EXPECT_EQ(rj.rc, 0) << rj.err;
+  EXPECT_EQ(rj.rc, want) << rj.err;
   for (const auto& j : json_lines(rj.out)) expect_finite_json(j, degraded, "run");
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -147,7 +157,8 @@ TEST(ExtremeValuesTest, NearMillionSecondImpactIsOnTheGround) {
 TEST(ExtremeValuesTest, OverflowingVacuumFlightIsNonFiniteAndNotSampled) {
   const char* scenario = R"({"launch":{"speed":1e300,"angle":45}})";
   const RunResult s = run_traj({"summary", "-"}, scenario);
-  ASSERT_EQ(s.rc, 0) << s.err;
+  ASSERT_EQ(s.rc, 5) << s.err;  // incomplete: the warning names the reason
+  EXPECT_NE(s.err.find("incomplete (non_finite)"), std::string::npos) << s.err;
   const auto j = json_lines(s.out).at(0);
   EXPECT_EQ(j["status"], "non_finite");  // says why time_of_flight and range are null
   EXPECT_TRUE(j["time_of_flight"].is_null());

@@ -4,9 +4,12 @@
 // (Deep JSON nesting needs no limit: nlohmann's parser is not recursive, and
 // 3 million nested arrays parse in bounded stack; a test keeps it so.)
 #include <cstddef>
+#include <optional>
+#include <string>
 #include <string_view>
 
 #include "traj/io/scenario.hpp"
+#include "traj/result.hpp"
 
 namespace traj::io {
 
@@ -20,5 +23,11 @@ double time_bound(const Scenario& s);
 // Throws InputError naming the source and `origin` ("output.interval",
 // "--interval") when `interval` would give more than kMaxRows rows.
 void check_row_count(const Scenario& s, double interval, std::string_view origin);
+
+// Why a run did not give the answer that was asked, or empty when it did:
+// a default limit reached (solver.max_time or max_steps the user did not
+// set), a step-size underflow or a non-finite state. A limit the user set
+// and reached is a result, not a failure. The CLI warns and exits 5.
+std::optional<std::string> incomplete_reason(const Scenario& s, const Summary& sum);
 
 }  // namespace traj::io
