@@ -15,6 +15,7 @@ namespace traj {
 struct Dop853 {
   static constexpr const char* kDescription =
       "Dormand-Prince 8(5,3), adaptive, 8th order, 7th-order dense output (3 extra evaluations, on demand)";
+  static constexpr bool kAdaptive = true;
 
   // Stage times c_i and the Butcher matrix a_ij (published coefficients).
   static constexpr double c2 = 0.526001519587677318785587544488e-01;

@@ -10,6 +10,7 @@ namespace traj {
 
 struct Dopri5 {
   static constexpr const char* kDescription = "Dormand-Prince 5(4), adaptive, FSAL, 4th-order dense output";
+  static constexpr bool kAdaptive = true;
 
   // One trial step of size h from (t, x) with k1 = f(t, x). Writes the
   // fifth-order solution x1, k7 = f(t + h, x1) and the error vector.

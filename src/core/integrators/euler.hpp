@@ -6,7 +6,7 @@ namespace traj {
 
 struct Euler {
   static constexpr const char* kDescription = "explicit Euler, 1st order, fixed step";
-  static constexpr int kEvalsPerStep = 0;  // only k1, shared with the dense output
+  static constexpr int kStages = 0;  // only k1 = f(t, x), shared with the previous step's end
 
   template <class Sys>
   StateVec step(const Sys&, double, const StateVec& x, const StateVec& k1, double h) const {

@@ -6,7 +6,7 @@ namespace traj {
 
 struct Rk4 {
   static constexpr const char* kDescription = "classical Runge-Kutta, 4th order, fixed step";
-  static constexpr int kEvalsPerStep = 3;  // plus k1, shared with the dense output of the previous step
+  static constexpr int kStages = 3;  // besides k1 = f(t, x), shared with the previous step's end
 
   template <class Sys>
   StateVec step(const Sys& f, double t, const StateVec& x, const StateVec& k1, double h) const {

@@ -1,0 +1,8 @@
+// The driver's loop for dop853, in a translation unit of its own (see methods.hpp).
+#include "methods.hpp"
+
+namespace traj {
+
+template DriveCounts drive<Dop853, Tracker>(const Problem&, const System&, Tracker&);
+
+}  // namespace traj

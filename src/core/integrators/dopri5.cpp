@@ -1,0 +1,8 @@
+// The driver's loop for dopri5, in a translation unit of its own (see methods.hpp).
+#include "methods.hpp"
+
+namespace traj {
+
+template DriveCounts drive<Dopri5, Tracker>(const Problem&, const System&, Tracker&);
+
+}  // namespace traj

@@ -1,0 +1,8 @@
+// The driver's loop for rk4, in a translation unit of its own (see methods.hpp).
+#include "methods.hpp"
+
+namespace traj {
+
+template DriveCounts drive<FixedStep<Rk4>, Tracker>(const Problem&, const System&, Tracker&);
+
+}  // namespace traj

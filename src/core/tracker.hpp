@@ -1,0 +1,189 @@
+#pragma once
+// The driver's observer: what it records across accepted steps (samples on
+// the output grid, apex, impact or ground, burnout and rail exit, extremes),
+// every event located inside the step on the step's dense output, the same
+// way for every method. Private to the core (src/core/driver.hpp runs it).
+#include <algorithm>
+#include <cmath>
+
+#include "events.hpp"
+#include "force_model.hpp"
+#include "integrators/dense.hpp"
+#include "traj/problem.hpp"
+#include "traj/result.hpp"
+#include "traj/vec.hpp"
+
+namespace traj {
+
+// Everything the driver tracks across accepted steps: samples, events, extremes.
+class Tracker {
+ public:
+  static constexpr double kEventTol = 1e-13;  // s, absolute tolerance of event times
+
+  Tracker(const Problem& p, const System& sys, double interval, const SampleSink& sink, const StateVec& x0)
+      : sys_(sys), interval_(interval), sink_(sink), target_(p.target.height),
+        ground_check_(p.target.height > 0.0), x0_(x0) {
+    s_.solver = "numeric";
+    s_.apex = {0.0, x0};
+    s_.impact = {0.0, x0};
+    s_.max_speed = velocity(x0).norm();
+    if (p.rocket) init_rocket(p);
+    emit(0.0, x0);
+  }
+
+  // Target plane at launch and descending (or at rest and not pushed up): impact at t = 0.
+  // A rocket held on the pad is not falling.
+  bool starts_on_target() {
+    if (held_ > 0.0) return false;
+    const bool falling = x0_[kVy] < 0.0 || (x0_[kVy] == 0.0 && sys_(0.0, x0_)[kVy] <= 0.0);
+    if (x0_[kY] == target_ && falling) {
+      finish(Status::impact, 0.0, x0_);
+      return true;
+    }
+    return false;
+  }
+
+  // Processes one accepted step from (t0, x0) to (t1, x1), f1 = f(t1, x1);
+  // returns true when the run has ended. `dense()` returns the step's dense
+  // output (a const DenseSegment&); it is called only when an event or an
+  // output sample falls inside the step, since building it has a cost
+  // (DOP853: three more evaluations of the system). Forced inline into the
+  // driver's loop, its only caller: measured ~4% fewer instructions on
+  // dopri5's golf trajectory than the compiler's own choice.
+  template <class Dense>
+  [[gnu::always_inline]] inline bool step(double t0, double t1, const StateVec& x0, const StateVec& x1, const StateVec& f1, Dense&& dense) {
+    double split = t1;  // the apex, if inside the step, splits it for the plane crossings
+    if (x0[kVy] > 0.0 && x1[kVy] <= 0.0) {
+      const DenseSegment& seg = dense();
+      split = locate_crossing(seg, kVy, 0.0, t0, t1, kEventTol);
+      const StateVec xa = split == t1 ? x1 : seg.at(split);
+      if (xa[kY] > s_.apex.x[kY]) s_.apex = {split, xa};
+    } else if (x1[kY] > s_.apex.x[kY] && x1[kVy] > 0.0) {
+      s_.apex = {t1, x1};  // still climbing: the highest point so far
+    }
+    double t_hit = 0.0;
+    Status why = Status::impact;
+    bool hit;
+    if (split < t1) {
+      const double ys = dense().at(split, kY);
+      hit = find_descent(dense, t0, split, x0[kY], ys, &t_hit, &why) ||
+            find_descent(dense, split, t1, ys, x1[kY], &t_hit, &why);
+    } else {
+      hit = find_descent(dense, t0, t1, x0[kY], x1[kY], &t_hit, &why);
+    }
+    const double t_end = hit ? t_hit : t1;
+    emit_grid(dense, t_end, hit);
+    if (hit) {
+      StateVec xh = t_hit == t1 ? x1 : dense().at(t_hit);
+      xh[kY] = why == Status::impact ? target_ : 0.0;  // on the plane, without interpolation residue
+      finish(why, t_hit, xh);
+      return true;
+    }
+    s_.max_speed = std::max(s_.max_speed, velocity(x1).norm());
+    // f1 is the left limit at a breakpoint (burnout): the acceleration just before it.
+    s_.max_acceleration = std::max(s_.max_acceleration, f1.segment<3>(3).norm());
+    if (s_.rocket) return rocket_events(t0, t1, x1, dense);
+    return false;
+  }
+
+  // The run ended for another reason at (t, x).
+  void finish(Status why, double t, const StateVec& x) {
+    if (t > last_emitted_ || samples_ == 0) emit(t, x);
+    s_.status = why;
+    s_.time_of_flight = t;
+    s_.impact = {t, x};
+    s_.range = std::hypot(x[0] - x0_[0], x[2] - x0_[2]);  // horizontal distance
+    s_.max_speed = std::max(s_.max_speed, velocity(x).norm());
+  }
+
+  Summary& summary() { return s_; }
+
+ private:
+  static constexpr int kY = 1;   // state index of altitude
+  static constexpr int kVy = 4;  // state index of vertical velocity
+
+  void init_rocket(const Problem& p) {
+    RocketSummary& r = s_.rocket.emplace();
+    r.total_impulse = total_impulse(p.rocket->motor);
+    r.propellant_mass = p.rocket->propellant_mass;
+    burnout_ = burn_time(p.rocket->motor);
+    if (sys_.guide()) {
+      held_ = sys_.guide()->liftoff;
+      rail_ = sys_.guide()->rail_length > 0.0;
+    }
+    if (held_ < kNever) r.liftoff_time = held_;
+  }
+
+  // Burnout (a breakpoint, so a step ends exactly on it) and leaving the rail.
+  // Returns true when the run ends: the rocket never left the pad.
+  template <class Dense>
+  bool rocket_events(double t0, double t1, const StateVec& x1, Dense& dense) {
+    RocketSummary& r = *s_.rocket;
+    if (rail_ && !r.rail_exit && !sys_.guide()->on_rail(position(x1))) {
+      const LaunchGuide& g = *sys_.guide();
+      const DenseSegment& seg = dense();
+      auto s = [&](double t) { return (seg.at(t).segment<3>(0) - g.origin).dot(g.direction) - g.rail_length; };
+      const double te = brent_root(s, t0, t1, s(t0), s(t1), kEventTol);
+      r.rail_exit = EventPoint{te, te == t1 ? x1 : seg.at(te)};
+    }
+    if (!r.burnout && t1 == burnout_) {
+      r.burnout = EventPoint{t1, x1};
+      if (held_ == kNever) {
+        finish(Status::no_liftoff, t1, x1);
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // A descending crossing of the target plane (or of the ground below a higher target) in [a, b].
+  // ya, yb: altitudes at a and b.
+  template <class Dense>
+  bool find_descent(Dense& dense, double a, double b, double ya, double yb, double* t, Status* why) const {
+    if (ya > target_ && yb <= target_) {
+      *t = locate_crossing(dense(), kY, target_, a, b, kEventTol);
+      *why = Status::impact;
+      return true;
+    }
+    if (ground_check_ && ya > 0.0 && yb <= 0.0) {
+      *t = locate_crossing(dense(), kY, 0.0, a, b, kEventTol);
+      *why = Status::ground;
+      return true;
+    }
+    return false;
+  }
+
+  // Grid samples k * interval up to t_end (excluded when an event row follows).
+  template <class Dense>
+  void emit_grid(Dense& dense, double t_end, bool strict_end) {
+    if (!sink_ || interval_ <= 0.0) return;
+    for (;;) {
+      const double t = static_cast<double>(next_) * interval_;
+      if (t > t_end || (strict_end && t >= t_end)) break;
+      emit(t, dense().at(t));
+      ++next_;
+    }
+  }
+
+  void emit(double t, const StateVec& x) {
+    ++samples_;
+    last_emitted_ = t;
+    if (sink_) sink_(Sample{t, x, sys_.diagnostics(t, x)});
+  }
+
+  const System& sys_;
+  double interval_;
+  const SampleSink& sink_;
+  double target_;
+  bool ground_check_;
+  StateVec x0_;
+  Summary s_;
+  long next_ = 1;
+  long samples_ = 0;
+  double last_emitted_ = 0.0;
+  double burnout_ = 0.0;  // s (rocket)
+  double held_ = 0.0;     // s, on the pad before this (rocket)
+  bool rail_ = false;
+};
+
+}  // namespace traj
