@@ -5,7 +5,6 @@
 // every kind of destination: FIFO, full device, symlinks, SIGINT, a bad directory.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -290,6 +289,9 @@ std::vector<WriterCase> writer_cases() {
   };
 }
 
+// Failure messages name the case, not its bytes.
+void PrintTo(const WriterCase& c, std::ostream* os) { *os << c.name; }
+
 class WriterTest : public ::testing::TestWithParam<WriterCase> {};
 
 // The complete output of `args` written to a regular file.
@@ -321,24 +323,23 @@ TEST_P(WriterTest, FifoGetsTheWholeOutputAndStaysAFifo) {
   const TempDir d;
   const fs::path fifo = d.path / "pipe";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  // The test holds the FIFO open read-write for the whole run: the reader's
+  // open returns at once, and the reader sees EOF only when the test lets go
+  // after traj has exited, so nothing can block forever, even if traj never
+  // opens the FIFO or renames a file over it.
+  const int hold = ::open(fifo.c_str(), O_RDWR);
+  ASSERT_GE(hold, 0);
   std::string got;
-  std::atomic<bool> reader_done{false};
   std::thread reader([&] {
-    const int fd = ::open(fifo.c_str(), O_RDONLY);  // blocks until traj opens the other end
-    if (fd >= 0) {
-      char buf[65536];
-      for (ssize_t n; (n = ::read(fd, buf, sizeof buf)) > 0;) got.append(buf, static_cast<std::size_t>(n));
-      ::close(fd);
-    }
-    reader_done = true;
+    const int fd = ::open(fifo.c_str(), O_RDONLY);
+    if (fd < 0) return;
+    char buf[65536];
+    for (ssize_t n; (n = ::read(fd, buf, sizeof buf)) > 0;) got.append(buf, static_cast<std::size_t>(n));
+    ::close(fd);
   });
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the reader is in place before traj starts
   const RunResult r = spawn_run(with(c.args, c.option, fifo.string()));
-  // Should traj never have opened the FIFO, release the reader (bounded: 10 s).
-  for (int i = 0; i < 1000 && !reader_done; ++i) {
-    const int fd = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
-    if (fd >= 0) ::close(fd);
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+  ::close(hold);
   reader.join();
   EXPECT_EQ(r.rc, 0) << r.err;
   EXPECT_EQ(got.size(), expected.size());
