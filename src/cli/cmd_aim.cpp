@@ -3,6 +3,7 @@
 // of maximum range. The math is traj::aim_angle/aim_speed/max_range in the
 // core; this file parses the target and prints the answer in the scenario's units.
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <numbers>
 
@@ -37,13 +38,12 @@ AimTarget parse_target(const std::string& text, const io::Scenario& s) {
   for (;;) {
     const std::size_t c = text.find(',', pos);
     const std::string part = text.substr(pos, c == std::string::npos ? c : c - pos);
-    char* end = nullptr;
-    const double x = std::strtod(part.c_str(), &end);
-    if (part.empty() || end != part.c_str() + part.size() || !std::isfinite(x)) {
-      throw io::InputError(fmt::format("--target {}: expected X[,Y[,Z]] as numbers in {}", text,
+    if (part.empty()) {
+      throw io::InputError(fmt::format("--target {}: expected X[,Y[,Z]], each a length (bare numbers in {})", text,
                                        io::unit_symbol(io::Dim::length, s.units)));
     }
-    v.push_back(io::to_si(x, io::Dim::length, s.units));
+    // A bare number is in the scenario's length unit; "200 m" or "250 yd" carry their own.
+    v.push_back(io::parse_quantity(part, io::Dim::length, s.units, fmt::format("--target {}", text)));
     if (c == std::string::npos) break;
     pos = c + 1;
   }
@@ -53,6 +53,8 @@ AimTarget parse_target(const std::string& text, const io::Scenario& s) {
   t.y = v.size() > 1 ? v[1] : s.problem.target.height;
   if (t.y < 0.0) throw io::InputError(fmt::format("--target {}: the height Y must be >= 0 (altitude above the ground)", text));
   if (v.size() > 2) t.z = v[2];
+  // Behind the launcher (X < 0 on the line of fire): solve the azimuth too, so the answer faces it.
+  if (!t.z && t.x < 0.0) t.z = 0.0;
   return t;
 }
 
@@ -99,6 +101,7 @@ int run(const AimCliOptions& o) {
   io::JsonWriter j(out);
   j.begin_object().field("name", s.name).field("units", io::to_string(s.units));
   if (o.max_range) {
+    bool reached = true;
     if (!o.target.empty()) throw io::InputError("--max-range and --target: give one");
     try {
       const MaxRange m = max_range(s.problem, io::launch_family(s), ao);
@@ -109,11 +112,13 @@ int run(const AimCliOptions& o) {
       impact_fields(j, s, m.flight);
     } catch (const std::domain_error&) {
       j.field("status", "unreachable").field("message", "no elevation reaches the target plane");
+      reached = false;
     }
     j.end_object();
     out += '\n';
     write_output(o.output, out);
-    return kOk;
+    if (!reached) std::fprintf(stderr, "traj: aim: no elevation reaches the target plane\n");
+    return reached ? kOk : kNoSolution;
   }
   if (o.target.empty()) throw io::InputError("aim: give --target X[,Y[,Z]] or --max-range");
   const AimTarget t = parse_target(o.target, s);
@@ -146,6 +151,10 @@ int run(const AimCliOptions& o) {
   j.end_object();
   out += '\n';
   write_output(o.output, out);
+  if (!r.reachable) {
+    std::fprintf(stderr, "traj: aim: %s\n", io::one_line(unreachable_message(s, t, r, by_speed)).c_str());
+    return kNoSolution;
+  }
   return kOk;
 }
 

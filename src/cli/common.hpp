@@ -12,7 +12,8 @@
 namespace traj::cli {
 
 // Documented in README. CLI11's own usage errors use 100 and up.
-enum ExitCode : int { kOk = 0, kInternal = 1, kInvalidInput = 2, kIoError = 3, kSomeFailed = 4, kIncomplete = 5 };
+enum ExitCode : int { kOk = 0, kInternal = 1, kInvalidInput = 2, kIoError = 3, kSomeFailed = 4, kIncomplete = 5,
+                     kNoSolution = 6 };
 
 // Warning lines on stderr: settings that cannot act (Scenario::warnings) and
 // runs that ended before the answer (io::incomplete_reason), one line each,

@@ -206,9 +206,27 @@ TEST(AimCliTest, LowAndHighArcHitTheTarget) {
   EXPECT_LE(field(r.out, "miss", high), 1e-6);
 }
 
+TEST(AimCliTest, TargetBehindTheLauncherIsHitFacingIt) {
+  const RunResult r = run_traj({"aim", "--set", "launch.speed=50", "--target", "-100"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NEAR(std::fabs(field(r.out, "azimuth_deg")), 180.0, kAngleTolDeg);
+  EXPECT_NEAR(field(r.out, "x", r.out.find("\"impact\"")), -100.0, 1e-6);
+}
+
+TEST(AimCliTest, TargetTakesUnits) {
+  const RunResult a = run_traj({"aim", "--set", "launch.speed=50", "--target", "200 m"});
+  const RunResult b = run_traj({"aim", "--set", "launch.speed=50", "--target", "200"});
+  ASSERT_EQ(a.rc, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+  const RunResult ft = run_traj({"aim", "--set", "launch.speed=50", "--target", "656.168 ft"});
+  ASSERT_EQ(ft.rc, 0) << ft.err;
+  EXPECT_NEAR(field(ft.out, "angle_deg"), field(a.out, "angle_deg"), 1e-3);
+}
+
 TEST(AimCliTest, UnreachableSaysTheMaximumRange) {
   const RunResult r = run_traj({"aim", "--set", "launch.speed=50", "--target", "300"});
-  EXPECT_EQ(r.rc, 0);
+  EXPECT_EQ(r.rc, 6);  // no solution: `traj aim ... && fire` is safe
+  EXPECT_EQ(r.err, "traj: aim: unreachable: maximum range at this speed is 255.1 m at 45.0°\n");
   EXPECT_NE(r.out.find("\"status\":\"unreachable\""), std::string::npos);
   EXPECT_NE(r.out.find("unreachable: maximum range at this speed is 255.1 m at 45.0°"), std::string::npos) << r.out;
 }
