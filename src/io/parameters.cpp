@@ -55,6 +55,20 @@ Varier::Varier(const std::string& text, const SourceInfo& src, const std::vector
     m.setters.push_back(detail::value_setter(*m.base.values, path));
     m.direct = m.direct && m.setters.back().has_value();
   }
+  // A path no setter knows is tried once now, so a typo ("launch.sped") is
+  // one error before the first point, not an error record at every point.
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    if (m.setters[i]) continue;
+    json d = m.doc;
+    try {
+      detail::apply_scenario_override(d, Override{paths[i], "1"});
+      (void)detail::read_values(d, "", src, 0);
+    } catch (const InputError& e) {
+      if (std::string_view(e.what()).find("unknown key") != std::string_view::npos) {
+        throw InputError(fmt::format("{}: {}", src.name, e.what()));
+      }
+    }
+  }
 }
 
 Varier::~Varier() = default;

@@ -62,6 +62,15 @@ TEST(VarierTest, DerivedFieldsFollowAVariedValue) {
   EXPECT_EQ(s.problem.solver.max_steps, 1000);
 }
 
+TEST(VarierTest, MistypedPathIsRefusedBeforeAnyPoint) {
+  try {
+    const Varier v(kGolf, SourceInfo{"x.json", ""}, {}, {"launch.sped"});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "x.json: launch.sped: unknown key (did you mean \"speed\"?)");
+  }
+}
+
 TEST(VarierTest, InvalidValueGivesTheParserMessage) {
   const Varier v(kGolf, SourceInfo{"x.json", ""}, {}, {"launch.speed"});
   Scenario s;
