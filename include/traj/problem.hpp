@@ -9,6 +9,7 @@
 #include "traj/forces/drag.hpp"
 #include "traj/forces/magnus.hpp"
 #include "traj/forces/mass_rate.hpp"
+#include "traj/forces/recovery.hpp"
 #include "traj/forces/thrust.hpp"
 #include "traj/vec.hpp"
 
@@ -68,8 +69,9 @@ struct Problem {
   SolverDef solver;
   std::optional<RocketDef> rocket;        // thrust and burning propellant; body.mass is the launch mass
   std::optional<MassRateDef> mass_rate;   // mass gathered/shed at zero absolute velocity
+  std::vector<RecoveryDevice> recovery;   // parachutes, deployed on events
 
-  bool has_air_forces() const { return drag.has_value() || spin.has_value(); }
+  bool has_air_forces() const { return drag.has_value() || spin.has_value() || !recovery.empty(); }
   bool has_mass_change() const { return rocket.has_value() || mass_rate.has_value(); }
 };
 

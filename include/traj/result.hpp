@@ -2,7 +2,9 @@
 // What a solver produces: samples streamed to a sink, and a summary.
 #include <functional>
 #include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "traj/status.hpp"
 #include "traj/vec.hpp"
@@ -22,6 +24,7 @@ struct Sample {
   double t = 0.0;     // s
   StateVec x;         // position, velocity, mass (SI)
   Diagnostics diag;
+  std::string event;  // the event on this row ("apogee", "deploy:main", ...), "" on a grid row
 };
 
 // Called for each output row, in time order.
@@ -39,6 +42,14 @@ struct RocketSummary {
   std::optional<EventPoint> rail_exit; // state leaving the rail (rail_length > 0)
   double total_impulse = 0.0;          // N s, of the motor
   double propellant_mass = 0.0;        // kg
+};
+
+// A named moment of the flight (liftoff, rail_exit, burnout, apogee,
+// ejection, deploy:NAME, impact), located inside its step. A recovery device
+// that never deployed is listed last, without a point.
+struct FlightEvent {
+  std::string name;
+  std::optional<EventPoint> point;
 };
 
 // What a run says happened. `final_state` is always there; the event fields
@@ -66,6 +77,7 @@ struct Summary {
   std::optional<double> launch_spin_factor; // S = r |omega0| / |v0 - wind| at launch (spin on)
   std::optional<std::string_view> cd_model; // the spin model whose C_D fit replaces drag.cd ("nathan", "ferguson"), when one does
   std::optional<RocketSummary> rocket;      // when a rocket is on
+  std::vector<FlightEvent> events;          // in time order (numeric solver; the closed form: apogee, impact)
 };
 
 double impact_angle_deg(const Vec3& v);  // below the horizontal, positive when descending

@@ -126,7 +126,7 @@ DriveCounts drive(const Problem& p, const System& sys, Observer& observer) {
         continue;
       }
     }
-    const double t1 = clipped ? lim : t + hs;
+    double t1 = clipped ? lim : t + hs;
     if (!(t1 > t)) {  // the step is below the resolution of t (h < ulp(t)): no progress is possible
       why = Status::step_underflow;
       break;
@@ -142,13 +142,15 @@ DriveCounts drive(const Problem& p, const System& sys, Observer& observer) {
     };
     ++steps;
     done = observer.step(t, t1, x, x1, k_end, dense);
+    // An event inside the step that changed the system (a deployment) ends the step on it.
+    const bool cut = !done && observer.cut(t1, x1);
     if constexpr (Stepper::kAdaptive) {
       const double h_next = pi.next(hs, en, true);
       h = clipped ? std::max(h, h_next) : h_next;
     }
     t = t1;
     x = x1;
-    if (on_breakpoint) {
+    if (on_breakpoint || cut) {
       k1 = sys(t, x);  // the derivative jumps at a breakpoint: FSAL does not carry over
       ++evals;
     } else {

@@ -90,6 +90,19 @@ double default_max_time(const Problem& p) {
       down = std::max(down, fall);
     }
   }
+  if (!p.recovery.empty()) {
+    // Under every device at once, in the densest air, the lightest body falls the
+    // whole height at its terminal speed at the slowest; the deployment waits add to it.
+    double cd_area = 0.0, wait = 0.0;
+    for (const RecoveryDevice& d : p.recovery) {
+      cd_area += d.cd_area;
+      wait = std::max(wait, d.time + d.delay + d.inflation_time);
+    }
+    if (p.rocket && p.rocket->ejection_delay) wait += burn + *p.rocket->ejection_delay;
+    const double rho = p.atmosphere.at(std::min(0.0, p.target.height)).density;
+    const double vt = std::sqrt(2.0 * lightest * g / (rho * cd_area));
+    if (std::isfinite(vt) && vt > 0.0) down = std::max(down, wait + height / vt);
+  }
   const double factor = 2.0;
   const double t = factor * (burn + up / g + down) + 10.0;
   return std::isfinite(t) ? t : std::numeric_limits<double>::max();

@@ -52,19 +52,37 @@ System::System(const Problem& p)
       constant_air_(p.atmosphere.model == AtmosphereModel::constant),
       wind_(p.wind),
       wind_layers_(!p.wind.layers.empty()) {
-  if (p.drag && !magnus_owns_drag(p)) forces_.emplace_back(DragForce(*p.drag, p.body.area, p.body.diameter));
+  const bool replaced = std::any_of(p.recovery.begin(), p.recovery.end(),
+                                    [](const RecoveryDevice& d) { return d.replaces_body_drag; });
+  if (p.drag && !magnus_owns_drag(p) && !replaced) forces_.emplace_back(DragForce(*p.drag, p.body.area, p.body.diameter));
   if (p.spin) forces_.emplace_back(MagnusForce(p));
   if (p.rocket) add_rocket(p, forces_, breakpoints_, guide_);
   if (p.mass_rate) {
     forces_.emplace_back(MassRateForce{*p.mass_rate});
     breakpoints_.push_back(p.mass_rate->duration);
   }
+  if (p.rocket && p.rocket->ejection_delay) {
+    ejection_ = burn_time(p.rocket->motor) + *p.rocket->ejection_delay;
+    breakpoints_.push_back(ejection_);
+  }
+  if (!p.recovery.empty()) {
+    // A device replacing the body drag takes the body's drag model with it (ramped out as it inflates).
+    std::optional<DragForce> body;
+    if (replaced && p.drag && !magnus_owns_drag(p)) body.emplace(*p.drag, p.body.area, p.body.diameter);
+    forces_.emplace_back(RecoveryForce(p.recovery, std::move(body)));
+    // Deployments at a known time: from the start.
+    for (std::size_t i = 0; i < p.recovery.size(); ++i) {
+      const RecoveryDevice& d = p.recovery[i];
+      if (d.kind == DeployKind::time) deploy(i, d.time + d.delay);
+      if (d.kind == DeployKind::ejection && ejection_ < kNever) deploy(i, ejection_ + d.delay);
+    }
+  }
   std::sort(breakpoints_.begin(), breakpoints_.end());
   // Fast path, decided once: plain drag (and a constant-C_L lift) as the only
   // forces, in constant air without wind layers.
   const auto* cl = p.spin ? std::get_if<ConstantCl>(&p.spin->model) : nullptr;
   const bool lift_ok = !p.spin || (cl && p.spin->rate != 0.0 && p.body.area > 0.0);
-  if (p.drag && !guide_ && !p.rocket && !p.mass_rate && lift_ok && constant_air_ && !wind_layers_) {
+  if (p.drag && p.recovery.empty() && !guide_ && !p.rocket && !p.mass_rate && lift_ok && constant_air_ && !wind_layers_) {
     if (const auto* lin = std::get_if<LinearDrag>(&p.drag->model)) {
       fast_ = Fast::drag;
       lin_ = lin->k;
@@ -77,6 +95,27 @@ System::System(const Problem& p)
       fast_ = Fast::drag_lift;
       lift_ = (0.5 * atmosphere_.constant.density * p.body.area * cl->cl * (p.spin->rate > 0 ? 1.0 : -1.0)) *
               p.spin->axis;
+    }
+  }
+}
+
+const RecoveryForce* System::recovery() const {
+  for (const ForceModel& f : forces_)
+    if (const auto* r = std::get_if<RecoveryForce>(&f)) return r;
+  return nullptr;
+}
+
+void System::add_breakpoint(double t) {
+  breakpoints_.insert(std::upper_bound(breakpoints_.begin(), breakpoints_.end(), t), t);
+}
+
+void System::deploy(std::size_t i, double t) {
+  for (ForceModel& f : forces_) {
+    if (auto* r = std::get_if<RecoveryForce>(&f)) {
+      r->deploy(i, t);
+      add_breakpoint(t);
+      const double ti = r->devices()[i].inflation_time;
+      if (ti > 0.0) add_breakpoint(t + ti);
     }
   }
 }

@@ -12,6 +12,7 @@
 #include "forces/force.hpp"
 #include "forces/magnus.hpp"
 #include "forces/mass_rate.hpp"
+#include "forces/recovery.hpp"
 #include "forces/thrust.hpp"
 #include "traj/atmosphere.hpp"
 #include "traj/problem.hpp"
@@ -20,7 +21,7 @@
 
 namespace traj {
 
-using ForceModel = std::variant<DragForce, MagnusForce, ThrustForce, MassRateForce>;
+using ForceModel = std::variant<DragForce, MagnusForce, ThrustForce, MassRateForce, RecoveryForce>;
 
 // Adds a rocket's thrust model, its breakpoints (burnout, curve points,
 // liftoff) and its launch guide (src/core/forces/thrust.cpp).
@@ -47,6 +48,13 @@ class System {
   // Times (s) where the right-hand side is not smooth; the driver ends steps on them.
   const std::vector<double>& breakpoints() const { return breakpoints_; }
   const std::optional<LaunchGuide>& guide() const { return guide_; }
+
+  // The recovery devices (none: nullptr), and switching device i on at time t
+  // (its deployment and the end of its inflation become breakpoints).
+  const RecoveryForce* recovery() const;
+  void deploy(std::size_t i, double t);
+  // s, the rocket's ejection (burnout + delay; infinity without one).
+  double ejection_time() const { return ejection_; }
 
  private:
   StateVec eval(double t, const StateVec& x, Diagnostics* diag, bool left = false) const;
@@ -90,6 +98,8 @@ class System {
   std::vector<ForceModel> forces_;
   std::vector<double> breakpoints_;
   std::optional<LaunchGuide> guide_;
+  double ejection_ = kNever;
+  void add_breakpoint(double t);
   // Fast path, decided once: constant air, no wind layers and drag as the only
   // force, linear (F = -lin v_rel) or with constant Cd (F = -quad |v_rel| v_rel).
   enum class Fast { none, drag, drag_lift };

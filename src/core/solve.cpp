@@ -48,7 +48,7 @@ void flag_overflow(Summary& s) {
 bool closed_form_applies(const Problem& p) { return !p.has_air_forces() && !p.has_mass_change(); }
 
 Summary integrate(const Problem& p, double interval, const SampleSink& sink) {
-  const System sys(p);
+  System sys(p);  // the tracker switches recovery devices on
   const StateVec x0 = make_state(p.launch.position, p.launch.velocity, p.body.mass);
   Tracker tr(p, sys, interval, sink, x0);
   const DriveCounts n = drive_method(p, sys, tr);
@@ -67,6 +67,10 @@ Summary solve(const Problem& p, const SolveOptions& opt, const SampleSink& sink)
   Summary s = closed_form_applies(p) && !opt.force_numeric ? VacuumFlight(p).run(opt.interval, sink)
                                                             : integrate(p, opt.interval, sink);
   flag_overflow(s);
+  if (s.solver == "analytic") {  // the closed form's events: its apex and impact
+    if (s.apex) s.events.push_back({"apogee", s.apex});
+    if (s.impact) s.events.push_back({"impact", s.impact});
+  }
   return s;
 }
 

@@ -5,6 +5,9 @@
 // way for every method. Private to the core (src/core/driver.hpp runs it).
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include "events.hpp"
 #include "force_model.hpp"
@@ -21,14 +24,21 @@ class Tracker {
  public:
   static constexpr double kEventTol = 1e-13;  // s, absolute tolerance of event times
 
-  Tracker(const Problem& p, const System& sys, double interval, const SampleSink& sink, const StateVec& x0)
+  Tracker(const Problem& p, System& sys, double interval, const SampleSink& sink, const StateVec& x0)
       : sys_(sys), interval_(interval), grid_(interval), sink_(sink), target_(p.target.height),
         ground_check_(p.target.height > 0.0), x0_(x0) {
     s_.solver = "numeric";
     s_.final_state = {0.0, x0};
     s_.max_speed = velocity(x0).norm();
     if (p.rocket) init_rocket(p);
-    emit(0.0, x0);
+    recovery_ = sys_.recovery();
+    if (recovery_) {
+      pending_.assign(recovery_->devices().size(), kNever);
+      names_.resize(pending_.size());
+    }
+    const bool lifts_off_now = p.rocket && held_ == 0.0;
+    emit(0.0, x0, lifts_off_now ? "liftoff" : "");
+    if (lifts_off_now) s_.events.push_back({"liftoff", EventPoint{0.0, x0}});
   }
 
   // Target plane at launch and descending (or at rest and not pushed up): impact at t = 0;
@@ -57,13 +67,28 @@ class Tracker {
   // driver's loop, its only caller: measured ~4% fewer instructions on
   // dopri5's golf trajectory than the compiler's own choice.
   template <class Dense>
-  [[gnu::always_inline]] inline bool step(double t0, double t1, const StateVec& x0, const StateVec& x1, const StateVec& f1, Dense&& dense) {
-    double split = t1;  // the apex, if inside the step, splits it for the plane crossings
-    if (x0[kVy] > 0.0 && x1[kVy] <= 0.0) {
-      const DenseSegment& seg = dense();
-      split = locate_crossing(seg, kVy, 0.0, t0, t1, kEventTol);
-      const StateVec xa = split == t1 ? x1 : seg.at(split);
+  [[gnu::always_inline]] inline bool step(double t0, double t1_full, const StateVec& x0, const StateVec& x1_full,
+                                          const StateVec& f1_full, Dense&& dense) {
+    double split = kNever;  // the apex, if inside the step, splits it for the plane crossings
+    if (x0[kVy] > 0.0 && x1_full[kVy] <= 0.0) split = locate_crossing(dense(), kVy, 0.0, t0, t1_full, kEventTol);
+    // A recovery device triggered inside the step: the step ends on its deployment (cut_).
+    double t1 = t1_full;
+    if (recovery_) t1 = recovery_triggers(t0, t1_full, x0, x1_full, split, dense);
+    const bool cut = t1 < t1_full;
+    if (cut) {
+      cut_x_ = dense().at(t1);
+      cut_f_ = sys_(t1, cut_x_);
+    }
+    const StateVec& x1 = cut ? cut_x_ : x1_full;
+    const StateVec& f1 = cut ? cut_f_ : f1_full;
+    events_.clear();
+    if (split <= t1) {
+      const StateVec xa = split == t1_full ? x1_full : dense().at(split);
       if (!s_.apex || xa[kY] > s_.apex->x[kY]) s_.apex = EventPoint{split, xa};  // the highest of several (a loop)
+      if (!apogee_seen_) events_.push_back({split, xa, "apogee"});
+      apogee_seen_ = true;
+    } else {
+      split = t1;
     }
     double t_hit = 0.0;
     Status why = Status::impact;
@@ -76,6 +101,28 @@ class Tracker {
       hit = find_descent(dense, t0, t1, x0[kY], x1[kY], &t_hit, &why);
     }
     const double t_end = hit ? t_hit : t1;
+    bool ended = false;
+    if (!hit) {
+      s_.max_speed = std::max(s_.max_speed, velocity(x1).norm());
+      // f1 is the left limit at a breakpoint (burnout): the acceleration just before it.
+      s_.max_acceleration = std::max(s_.max_acceleration, f1.segment<3>(3).norm());
+      if (s_.rocket) ended = rocket_events(t0, t1, x1, dense);
+      if (recovery_) deploy_events(t1, x1);
+      if (cut) {
+        for (std::size_t i = 0; i < pending_.size(); ++i)
+          if (pending_[i] == t1) sys_.deploy(i, t1);
+        cut_pending_ = true;
+      }
+    }
+    if (!events_.empty()) {
+      std::stable_sort(events_.begin(), events_.end(), [](const Ev& a, const Ev& b) { return a.t < b.t; });
+      for (const Ev& e : events_) {
+        if (e.t > t_end) continue;
+        emit_grid(dense, e.t, true);
+        emit(e.t, e.x, e.name);
+        s_.events.push_back({std::string(e.name), EventPoint{e.t, e.x}});
+      }
+    }
     emit_grid(dense, t_end, hit);
     if (hit) {
       StateVec xh = t_hit == t1 ? x1 : dense().at(t_hit);
@@ -83,16 +130,29 @@ class Tracker {
       finish(why, t_hit, xh);
       return true;
     }
-    s_.max_speed = std::max(s_.max_speed, velocity(x1).norm());
-    // f1 is the left limit at a breakpoint (burnout): the acceleration just before it.
-    s_.max_acceleration = std::max(s_.max_acceleration, f1.segment<3>(3).norm());
-    if (s_.rocket) return rocket_events(t0, t1, x1, dense);
-    return false;
+    if (ended) finish(Status::no_liftoff, t1, x1);
+    return ended;
+  }
+
+  // After step(): whether an event inside the step ended it early, at (t, x),
+  // where the system changed (a deployment): the driver continues from there.
+  bool cut(double& t, StateVec& x) {
+    if (!cut_pending_) return false;
+    cut_pending_ = false;
+    t = cut_x_t_;
+    x = cut_x_;
+    return true;
   }
 
   // The run ended at (t, x): on the target plane (impact), on the ground, or for another reason.
   void finish(Status why, double t, const StateVec& x) {
-    if (t > last_emitted_ || samples_ == 0) emit(t, x);
+    const char* name = why == Status::impact ? "impact" : why == Status::ground ? "ground" : "";
+    if (t > last_emitted_ || samples_ == 0) emit(t, x, name);
+    if (*name) s_.events.push_back({name, EventPoint{t, x}});
+    if (recovery_) {
+      for (std::size_t i = 0; i < pending_.size(); ++i)
+        if (!(recovery_->deployed_at(i) <= t)) s_.events.push_back({"deploy:" + recovery_->devices()[i].name, std::nullopt});
+    }
     s_.status = why;
     s_.final_state = {t, x};
     if (why == Status::impact) {
@@ -121,6 +181,49 @@ class Tracker {
     if (held_ < kNever) r.liftoff_time = held_;
   }
 
+  // The earliest deployment inside (t0, t1] of a device whose trigger (the
+  // apogee at `apex`, or descending through its altitude) falls in the step;
+  // a deployment later than t1 is scheduled now (a breakpoint). Returns t1
+  // when none falls inside.
+  template <class Dense>
+  double recovery_triggers(double t0, double t1, const StateVec& x0, const StateVec& x1, double apex, Dense& dense) {
+    double first = t1;
+    bool any = false;
+    for (std::size_t i = 0; i < pending_.size(); ++i) {
+      if (pending_[i] < kNever || recovery_->deployed_at(i) < kNever) continue;
+      const RecoveryDevice& d = recovery_->devices()[i];
+      double trig = kNever;
+      if (d.kind == DeployKind::apogee && apex <= t1) {
+        trig = apex;
+      } else if (d.kind == DeployKind::altitude) {
+        const double a = apex <= t1 ? apex : t0;
+        const double ya = apex <= t1 ? dense().at(a, kY) : x0[kY];
+        if (ya > d.altitude && x1[kY] <= d.altitude) trig = locate_crossing(dense(), kY, d.altitude, a, t1, kEventTol);
+      }
+      if (trig == kNever) continue;
+      pending_[i] = trig + d.delay;
+      if (pending_[i] <= t1) {
+        first = std::min(first, pending_[i]);
+        any = true;
+      } else {
+        sys_.deploy(i, pending_[i]);
+      }
+    }
+    if (any) cut_x_t_ = first;
+    return first;
+  }
+
+  // deploy:NAME rows for deployments ending this step (t1).
+  void deploy_events(double t1, const StateVec& x1) {
+    for (std::size_t i = 0; i < pending_.size(); ++i) {
+      const double at = recovery_->deployed_at(i) < kNever ? recovery_->deployed_at(i) : pending_[i];
+      if (at == t1) {
+        names_[i] = "deploy:" + recovery_->devices()[i].name;
+        events_.push_back({t1, x1, names_[i]});
+      }
+    }
+  }
+
   // Burnout (a breakpoint, so a step ends exactly on it) and leaving the rail.
   // Returns true when the run ends: the rocket never left the pad.
   template <class Dense>
@@ -132,14 +235,15 @@ class Tracker {
       auto s = [&](double t) { return (seg.at(t).segment<3>(0) - g.origin).dot(g.direction) - g.rail_length; };
       const double te = brent_root(s, t0, t1, s(t0), s(t1), kEventTol);
       r.rail_exit = EventPoint{te, te == t1 ? x1 : seg.at(te)};
+      events_.push_back({te, r.rail_exit->x, "rail_exit"});
     }
+    if (held_ > t0 && held_ <= t1) events_.push_back({held_, held_ == t1 ? x1 : dense().at(held_), "liftoff"});
     if (!r.burnout && t1 == burnout_) {
       r.burnout = EventPoint{t1, x1};
-      if (held_ == kNever) {
-        finish(Status::no_liftoff, t1, x1);
-        return true;
-      }
+      events_.push_back({t1, x1, "burnout"});
+      if (held_ == kNever) return true;
     }
+    if (t1 == sys_.ejection_time()) events_.push_back({t1, x1, "ejection"});
     return false;
   }
 
@@ -172,13 +276,19 @@ class Tracker {
     }
   }
 
-  void emit(double t, const StateVec& x) {
+  void emit(double t, const StateVec& x, std::string_view event = {}) {
     ++samples_;
     last_emitted_ = t;
-    if (sink_) sink_(Sample{t, x, sys_.diagnostics(t, x)});
+    if (sink_) sink_(Sample{t, x, sys_.diagnostics(t, x), std::string(event)});
   }
 
-  const System& sys_;
+  struct Ev {
+    double t;
+    StateVec x;
+    std::string_view name;
+  };
+
+  System& sys_;
   double interval_;
   SampleGrid grid_;
   const SampleSink& sink_;
@@ -192,6 +302,14 @@ class Tracker {
   double burnout_ = 0.0;  // s (rocket)
   double held_ = 0.0;     // s, on the pad before this (rocket)
   bool rail_ = false;
+  const RecoveryForce* recovery_ = nullptr;
+  std::vector<double> pending_;     // s, each device's deployment once triggered (infinity: not yet)
+  std::vector<std::string> names_;  // "deploy:NAME", the storage of the event rows' names
+  std::vector<Ev> events_;          // the events of the current step
+  bool apogee_seen_ = false;
+  bool cut_pending_ = false;
+  double cut_x_t_ = 0.0;
+  StateVec cut_x_, cut_f_;
 };
 
 }  // namespace traj

@@ -85,9 +85,9 @@ Summary VacuumFlight::run(double interval, const SampleSink& sink) const {
     for (long i = 0; i <= n; ++i) {
       const double t = grid.time(i);
       if (i > 0 && t >= T_) break;
-      sink(Sample{t, state(t), {}});
+      sink(Sample{t, state(t), {}, {}});
     }
-    if (T_ > 0.0) sink(Sample{T_, end, {}});
+    if (T_ > 0.0) sink(Sample{T_, end, {}, reaches_ ? "impact" : "ground"});
   }
   Summary s;
   s.status = reaches_ ? Status::impact : Status::ground;

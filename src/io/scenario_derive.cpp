@@ -283,6 +283,7 @@ Scenario derive(const ScenarioValues& v) {
   }
   derive_rocket(c, v, p);
   derive_mass_rate(c, v, p);
+  derive_recovery(c, v, s);
   derive_atmosphere(c, v.atmosphere, p, v.units);
   derive_wind(c, v.wind, p);
   derive_solver(c, v.solver, p, s.force_numeric);

@@ -30,4 +30,7 @@ void derive_rocket(const Checker& c, const ScenarioValues& v, Problem& p);
 // After body: p.mass_rate.
 void derive_mass_rate(const Checker& c, const ScenarioValues& v, Problem& p);
 
+// After rocket: rocket.delay (the ejection) and p.recovery; warnings into s.
+void derive_recovery(const Checker& c, const ScenarioValues& v, Scenario& s);
+
 }  // namespace traj::io::detail

@@ -83,6 +83,7 @@ const Scalar kScalars[] = {
     TRAJ_SCALAR("rocket.isp", Dim::time, rocket, isp),
     TRAJ_SCALAR("rocket.burn_time", Dim::time, rocket, burn_time),
     TRAJ_SCALAR("rocket.rail_length", Dim::length, rocket, rail_length),
+    TRAJ_SCALAR("rocket.delay", Dim::time, rocket, delay),
     TRAJ_SCALAR("mass_rate.rate", Dim::mass_rate, mass_rate, rate),
     TRAJ_SCALAR("mass_rate.min_mass", Dim::mass, mass_rate, min_mass),
     TRAJ_SCALAR("mass_rate.max_mass", Dim::mass, mass_rate, max_mass),
@@ -111,6 +112,23 @@ std::optional<std::size_t> index_of(std::string_view part) {
   return i;
 }
 
+// recovery.N.KEY and recovery.N.deploy.KEY: the dimension and the field.
+using RecoveryField = OptD RecoveryValues::*;
+std::optional<std::pair<Dim, RecoveryField>> recovery_dimension(const std::vector<std::string_view>& p) {
+  if (p.size() == 3) {
+    if (p[2] == "cd") return std::pair{Dim::none, &RecoveryValues::cd};
+    if (p[2] == "diameter") return std::pair{Dim::length, &RecoveryValues::diameter};
+    if (p[2] == "area") return std::pair{Dim::area, &RecoveryValues::area};
+    if (p[2] == "inflation_time") return std::pair{Dim::time, &RecoveryValues::inflation_time};
+  }
+  if (p.size() == 4 && p[2] == "deploy") {
+    if (p[3] == "altitude") return std::pair{Dim::length, &RecoveryValues::altitude};
+    if (p[3] == "time") return std::pair{Dim::time, &RecoveryValues::time};
+    if (p[3] == "delay") return std::pair{Dim::time, &RecoveryValues::delay};
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::vector<std::string_view> scalar_value_paths() {
@@ -132,6 +150,9 @@ std::optional<Dim> path_dimension(std::string_view path) {
   if (p.size() == 2 && p[0] == "wind" && component(p[1])) return Dim::speed;
   if (p.size() == 3 && p[0] == "wind" && p[1] == "velocity" && component(p[2])) return Dim::speed;
   if (p.size() == 4 && p[0] == "wind" && p[1] == "layers" && index_of(p[2]) && p[3] == "altitude") return Dim::length;
+  if (p.size() >= 3 && p[0] == "recovery" && index_of(p[1])) {
+    if (const auto d = recovery_dimension(p)) return d->first;
+  }
   if (p.size() == 5 && p[0] == "wind" && p[1] == "layers" && index_of(p[2]) && p[3] == "velocity" && component(p[4])) {
     return Dim::speed;
   }
@@ -190,6 +211,33 @@ std::optional<ValueSetter> value_setter(const ScenarioValues& v, std::string_vie
                            }, *n, *i};
       }
     }
+  }
+  if (p.size() >= 3 && p[0] == "recovery") {
+    // A device the scenario has, and a key --set would set the same way: the
+    // deploy object's own altitude or time, its delay only in the object form.
+    const auto n = index_of(p[1]);
+    const auto f = recovery_dimension(p);
+    if (!n || *n >= v.recovery.size() || !f) return std::nullopt;
+    const RecoveryValues& r = v.recovery[*n];
+    if (p.size() == 4) {
+      if (!r.deploy_object) return std::nullopt;
+      if (p[3] == "altitude" && r.kind != DeployKind::altitude) return std::nullopt;
+      if (p[3] == "time" && r.kind != DeployKind::time) return std::nullopt;
+    }
+    static constexpr SetFn kSet[] = {
+        [](ScenarioValues& w, double x, std::size_t a, std::size_t) { w.recovery[a].cd = x; },
+        [](ScenarioValues& w, double x, std::size_t a, std::size_t) { w.recovery[a].diameter = x; },
+        [](ScenarioValues& w, double x, std::size_t a, std::size_t) { w.recovery[a].area = x; },
+        [](ScenarioValues& w, double x, std::size_t a, std::size_t) { w.recovery[a].inflation_time = x; },
+        [](ScenarioValues& w, double x, std::size_t a, std::size_t) { w.recovery[a].altitude = x; },
+        [](ScenarioValues& w, double x, std::size_t a, std::size_t) { w.recovery[a].time = x; },
+        [](ScenarioValues& w, double x, std::size_t a, std::size_t) { w.recovery[a].delay = x; },
+    };
+    const RecoveryField fields[] = {&RecoveryValues::cd,       &RecoveryValues::diameter, &RecoveryValues::area,
+                                    &RecoveryValues::inflation_time, &RecoveryValues::altitude,
+                                    &RecoveryValues::time,     &RecoveryValues::delay};
+    for (std::size_t k = 0; k < std::size(fields); ++k)
+      if (fields[k] == f->second) return ValueSetter{f->first, kSet[k], *n};
   }
   return std::nullopt;
 }

@@ -159,7 +159,7 @@ void read_rocket(const Reader& root, RocketValues& k, const SourceInfo& src) {
   if (!root.has("rocket")) return;
   const Reader r = root.object("rocket");
   r.allow({"motor", "initial_mass", "propellant_mass", "burn_rate", "exhaust_velocity", "isp", "burn_time",
-           "rail_length", "wait_for_liftoff"});
+           "rail_length", "wait_for_liftoff", "delay"});
   k.present = true;
   if (r.has("motor")) {
     k.motor_path = r.string("motor");
@@ -179,6 +179,56 @@ void read_rocket(const Reader& root, RocketValues& k, const SourceInfo& src) {
   k.burn_time = r.opt_quantity("burn_time", Dim::time);
   k.rail_length = r.opt_quantity("rail_length", Dim::length);
   k.wait_for_liftoff = opt_bool(r, "wait_for_liftoff");
+  k.delay = r.opt_quantity("delay", Dim::time);
+}
+
+// "deploy": "apogee" | "ejection" | {"event": "apogee" | "ejection"} | {"altitude": h} | {"time": t},
+// an object with an optional "delay".
+void read_deploy(const Reader& d, RecoveryValues& v) {
+  const auto kind_of = [&](const std::string& k, const std::string& key) {
+    if (k == "apogee") return DeployKind::apogee;
+    if (k == "ejection") return DeployKind::ejection;
+    d.fail(key, fmt::format("unknown deploy event \"{}\" (expected \"apogee\", \"ejection\", or an object with "
+                            "altitude or time)", k));
+  };
+  if (d.at("deploy").is_string()) {
+    v.kind = kind_of(d.string("deploy"), "deploy");
+    return;
+  }
+  const Reader r = d.object("deploy");
+  v.deploy_object = true;
+  r.allow({"event", "altitude", "time", "delay"});
+  const int n = int(r.has("event")) + int(r.has("altitude")) + int(r.has("time"));
+  if (n != 1) r.fail("", "give exactly one of event, altitude, time");
+  if (r.has("event")) v.kind = kind_of(r.string("event"), "event");
+  if (r.has("altitude")) {
+    v.kind = DeployKind::altitude;
+    v.altitude = r.quantity("altitude", Dim::length);
+  }
+  if (r.has("time")) {
+    v.kind = DeployKind::time;
+    v.time = r.quantity("time", Dim::time);
+  }
+  v.delay = r.opt_quantity("delay", Dim::time);
+}
+
+void read_recovery(const Reader& root, std::vector<RecoveryValues>& out) {
+  if (!root.has("recovery")) return;
+  const json& list = root.at("recovery");
+  if (!list.is_array()) root.fail("recovery", fmt::format("expected an array of devices, got {}", describe(list)));
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const Reader r(list[i], fmt::format("{}[{}]", root.path("recovery"), i), root.units());
+    r.allow({"name", "cd", "diameter", "area", "deploy", "inflation_time", "replaces_body_drag"});
+    RecoveryValues v;
+    v.name = r.opt_string("name");
+    v.cd = r.opt_quantity("cd", Dim::none);
+    v.diameter = r.opt_quantity("diameter", Dim::length);
+    v.area = r.opt_quantity("area", Dim::area);
+    if (r.has("deploy")) read_deploy(r, v);
+    v.inflation_time = r.opt_quantity("inflation_time", Dim::time);
+    v.replaces_body_drag = opt_bool(r, "replaces_body_drag");
+    out.push_back(std::move(v));
+  }
 }
 
 void read_mass_rate(const Reader& root, MassRateValues& m) {
@@ -197,7 +247,7 @@ void read_mass_rate(const Reader& root, MassRateValues& m) {
 ScenarioValues read_values(const json& j, const std::string& prefix, const SourceInfo& src, std::size_t index) {
   const Reader top(j, prefix, UnitSystem::si);
   top.allow({"name", "units", "case", "gravity", "body", "launch", "target", "drag", "atmosphere", "wind", "spin",
-             "solver", "output", "rocket", "mass_rate"});
+             "solver", "output", "rocket", "mass_rate", "recovery"});
   ScenarioValues v;
   v.prefix = prefix;
   v.source = src.name;
@@ -228,6 +278,7 @@ ScenarioValues read_values(const json& j, const std::string& prefix, const Sourc
   }
   read_rocket(r, v.rocket, src);
   read_mass_rate(r, v.mass_rate);
+  read_recovery(r, v.recovery);
   return v;
 }
 

@@ -13,6 +13,7 @@
 
 #include "json_reader.hpp"
 #include "traj/forces/drag.hpp"
+#include "traj/forces/recovery.hpp"
 #include "traj/io/motor.hpp"
 #include "traj/io/scenario.hpp"
 #include "traj/io/units.hpp"
@@ -109,6 +110,21 @@ struct RocketValues {
   OptD burn_time;          // s
   OptD rail_length;        // m
   std::optional<bool> wait_for_liftoff;
+  OptD delay;              // s, ejection after burnout
+};
+
+struct RecoveryValues {
+  std::optional<std::string> name;
+  OptD cd;                 // dimensionless
+  OptD diameter;           // m
+  OptD area;               // m^2
+  std::optional<DeployKind> kind;  // absent: "deploy" left out
+  bool deploy_object = false;      // "deploy" written as an object (it can take a delay)
+  OptD altitude;           // m (kind altitude)
+  OptD time;               // s (kind time)
+  OptD delay;              // s
+  OptD inflation_time;     // s
+  std::optional<bool> replaces_body_drag;
 };
 
 struct MassRateValues {
@@ -142,6 +158,7 @@ struct ScenarioValues {
   bool output_present = false;
   RocketValues rocket;
   MassRateValues mass_rate;
+  std::vector<RecoveryValues> recovery;
 };
 
 // The parser: one scenario object to values. Checks keys, types and units

@@ -396,7 +396,7 @@ PlotSeries trajectory_series(const Scenario& s, const Summary& sum, const std::v
   out.points.reserve(rows.size());
   for (const Sample& r : rows) out.points.push_back({column_value(xc, r, u), column_value(yc, r, u)});
   const auto at = [&](const EventPoint& e) {
-    const Sample smp{e.t, e.x, Diagnostics{}};
+    const Sample smp{e.t, e.x, Diagnostics{}, {}};
     return PlotPoint{column_value(xc, smp, u), column_value(yc, smp, u)};
   };
   const bool state_only = xc.from_state && yc.from_state;

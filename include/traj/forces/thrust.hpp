@@ -13,6 +13,7 @@
 // The definitions only; the thrust model and the launch guide (the pad and
 // the rail) are the core's (src/core/forces/thrust.hpp).
 #include <limits>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -59,6 +60,7 @@ struct RocketDef {
   double rail_length = 0.0;      // m, guided along the launch direction for this distance (0 = no rail)
   bool wait_for_liftoff = true;  // launched at rest: held on the pad until thrust exceeds the weight component along d
   std::string motor_name;        // for the summary ("" for a constant burn)
+  std::optional<double> ejection_delay;  // s after burnout: the ejection charge (the 5 of a C6-5)
 };
 
 double burn_time(const Motor& m);      // s

@@ -1,0 +1,33 @@
+#include "forces/recovery.hpp"
+
+#include <algorithm>
+
+namespace traj {
+
+RecoveryForce::RecoveryForce(std::vector<RecoveryDevice> devices, std::optional<DragForce> body)
+    : devices_(std::move(devices)), at_(devices_.size(), std::numeric_limits<double>::infinity()), body_(std::move(body)) {}
+
+double RecoveryForce::opened(std::size_t i, double t, bool left) const {
+  const double t0 = at_[i];
+  if (t < t0 || (left && t == t0)) return 0.0;
+  const double ti = devices_[i].inflation_time;
+  if (ti <= 0.0) return 1.0;
+  return std::min(1.0, (t - t0) / ti);
+}
+
+void RecoveryForce::apply(const ForceInputs& in, ForceSum& sum, Diagnostics* diag) const {
+  double cd_area = 0.0, body_left = 1.0;
+  for (std::size_t i = 0; i < devices_.size(); ++i) {
+    const double f = opened(i, in.t, in.left);
+    cd_area += f * devices_[i].cd_area;
+    if (devices_[i].replaces_body_drag) body_left = std::min(body_left, 1.0 - f);
+  }
+  if (body_) {
+    ForceSum b;
+    body_->apply(in, b, diag);
+    sum.force += body_left * b.force;
+  }
+  if (cd_area > 0.0) sum.force -= (0.5 * in.air.density * in.speed_rel * cd_area) * in.v_rel;
+}
+
+}  // namespace traj

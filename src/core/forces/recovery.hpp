@@ -1,0 +1,35 @@
+#pragma once
+// The recovery devices' drag and their deployment state (definitions:
+// include/traj/forces/recovery.hpp). The tracker switches a device on when
+// it locates its trigger (System::deploy); before that it adds nothing.
+// Private to the core.
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "forces/drag.hpp"
+#include "forces/force.hpp"
+#include "traj/forces/recovery.hpp"
+#include "traj/result.hpp"
+
+namespace traj {
+
+class RecoveryForce {
+ public:
+  // body: the body's own drag when a device replaces it (ramped out as that device inflates).
+  RecoveryForce(std::vector<RecoveryDevice> devices, std::optional<DragForce> body);
+  void apply(const ForceInputs& in, ForceSum& sum, Diagnostics* diag) const;
+
+  const std::vector<RecoveryDevice>& devices() const { return devices_; }
+  double deployed_at(std::size_t i) const { return at_[i]; }
+  void deploy(std::size_t i, double t) { at_[i] = t; }
+
+ private:
+  // 0 before deployment, rising linearly to 1 over the inflation time.
+  double opened(std::size_t i, double t, bool left) const;
+  std::vector<RecoveryDevice> devices_;
+  std::vector<double> at_;  // s, deployment time (infinity: not yet)
+  std::optional<DragForce> body_;
+};
+
+}  // namespace traj
