@@ -36,6 +36,7 @@ class Tracker {
       pending_.assign(recovery_->devices().size(), kNever);
       names_.resize(pending_.size());
     }
+    event_rows_ = p.rocket || !p.recovery.empty();
     const bool lifts_off_now = p.rocket && held_ == 0.0;
     emit(0.0, x0, lifts_off_now ? "liftoff" : "");
     if (lifts_off_now) s_.events.push_back({"liftoff", EventPoint{0.0, x0}});
@@ -118,8 +119,10 @@ class Tracker {
       std::stable_sort(events_.begin(), events_.end(), [](const Ev& a, const Ev& b) { return a.t < b.t; });
       for (const Ev& e : events_) {
         if (e.t > t_end) continue;
-        emit_grid(dense, e.t, true);
-        emit(e.t, e.x, e.name);
+        if (event_rows_) {
+          emit_grid(dense, e.t, true);
+          emit(e.t, e.x, e.name);
+        }
         s_.events.push_back({std::string(e.name), EventPoint{e.t, e.x}});
       }
     }
@@ -307,6 +310,7 @@ class Tracker {
   std::vector<std::string> names_;  // "deploy:NAME", the storage of the event rows' names
   std::vector<Ev> events_;          // the events of the current step
   bool apogee_seen_ = false;
+  bool event_rows_ = false;  // a row at each event (a rocket or recovery devices), not only at the impact
   bool cut_pending_ = false;
   double cut_x_t_ = 0.0;
   StateVec cut_x_, cut_f_;

@@ -215,6 +215,7 @@ void summary_fields(JsonWriter& j, const Scenario& s, const Summary& sum) {
     j.field("time", sum.impact->t);
     state_fields(j, c, sum.impact->x);
     j.field("angle_deg", impact_angle_deg(velocity(sum.impact->x)));
+    if (sum.range) j.field("drift", c.len(*sum.range));  // horizontal distance from the launch point
     j.end_object();
   } else {
     j.value(nullptr);
@@ -230,6 +231,17 @@ void summary_fields(JsonWriter& j, const Scenario& s, const Summary& sum) {
   if (sum.terminal_velocity) j.field("terminal_velocity", c.spd(*sum.terminal_velocity));
   if (s.problem.spin) spin_fields(j, s.problem, sum);
   if (sum.rocket) rocket_fields(j, c, *sum.rocket);
+  // The flight's events in time order; a device that never deployed has null figures.
+  j.key("events").begin_array();
+  for (const FlightEvent& e : sum.events) {
+    j.begin_object();
+    j.field("name", e.name);
+    j.field("time", e.point ? std::optional<double>(e.point->t) : std::nullopt);
+    j.field("altitude", e.point ? std::optional<double>(c.len(e.point->x[1])) : std::nullopt);
+    j.field("speed", e.point ? std::optional<double>(c.spd(velocity(e.point->x).norm())) : std::nullopt);
+    j.end_object();
+  }
+  j.end_array();
 }
 
 // The varied values of a sweep point as the leading fields: "launch.angle":30,...
@@ -397,12 +409,14 @@ Columns Columns::of(const Scenario& s) {
   const auto cols = trajectory_columns();
   for (std::size_t i = 0; i < cols.size(); ++i)
     if (cols[i].available(s)) c.mask |= 1u << i;
+  c.event = s.problem.rocket.has_value() || !s.problem.recovery.empty();
   return c;
 }
 
 Columns Columns::all() {
   Columns c;
   c.mask = (1u << trajectory_columns().size()) - 1u;
+  c.event = true;
   return c;
 }
 
@@ -415,6 +429,7 @@ std::string trajectory_csv_header(const Columns& c, bool scenario_column) {
     h += cols[i].name;
   }
   if (scenario_column) h += ",scenario";
+  if (c.event) h += ",event";
   h += '\n';
   return h;
 }
@@ -433,6 +448,10 @@ void append_trajectory_csv_row(std::string& out, const Scenario& s, const Column
     out += ',';
     append_csv_field(out, s.name);
   }
+  if (c.event) {
+    out += ',';
+    append_csv_field(out, row.event);
+  }
   out += '\n';
 }
 
@@ -447,6 +466,7 @@ void append_run_json(std::string& out, const Scenario& s, const Summary& sum, co
     j.begin_object();
     for (std::size_t i = 0; i < cols.size(); ++i)
       if (c.mask >> i & 1u) j.field(cols[i].name, column_value(cols[i], row, s.units));
+    if (c.event && !row.event.empty()) j.field("event", row.event);
     j.end_object();
   }
   j.end_array().end_object();

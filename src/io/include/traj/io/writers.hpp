@@ -21,12 +21,16 @@ namespace traj::io {
 // src/io/include/traj/io/columns.hpp (the one list of columns, in CSV order).
 struct Columns {
   std::uint32_t mask = 0;  // bit i: trajectory_columns()[i]
+  bool event = false;      // the last column: the event on the row (a rocket or recovery devices)
   static Columns of(const Scenario& s);  // the columns available for s
   static Columns all();                  // every column
-  void merge(const Columns& o) { mask |= o.mask; }  // the union, for one header over several scenarios
+  void merge(const Columns& o) {  // the union, for one header over several scenarios
+    mask |= o.mask;
+    event = event || o.event;
+  }
 };
 
-// "t,x,y,z,vx,vy,vz,speed[,re,cd][,spin,cl][,mass][,thrust][,scenario]"
+// "t,x,y,z,vx,vy,vz,speed[,re,cd][,spin,cl][,mass][,thrust][,scenario][,event]"
 std::string trajectory_csv_header(const Columns& c, bool scenario_column);
 void append_trajectory_csv_row(std::string& out, const Scenario& s, const Columns& c, const Sample& row,
                                bool scenario_column);
