@@ -77,6 +77,11 @@ void Warnings::settings(const io::Scenario& s) {
 }
 
 bool Warnings::result(const io::Scenario& s, const Summary& sum) {
+  // A recovery device whose trigger never came (an altitude above the apogee, a
+  // time after the landing): the flight is still the answer, landing without it.
+  for (const FlightEvent& e : sum.events) {
+    if (!e.point) line(settings_, fmt::format("{}: {}: {} never happened (the device did not deploy)", s.source, s.name, e.name));
+  }
   if (const std::optional<std::string> why = io::incomplete_reason(s, sum)) {
     line(incomplete_, fmt::format("{}: {}: incomplete ({}): {}", s.source, s.name, to_string(sum.status), *why));
     return true;
