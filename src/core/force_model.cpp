@@ -16,7 +16,7 @@ DragForce::DragForce(const DragDef& def, double area, double diameter)
     kind_ = Kind::constant_cd;
     k_ = half_area_ * c->cd;
   } else {
-    kind_ = Kind::cd_of_re;
+    kind_ = Kind::cd_of_flow;
   }
 }
 
@@ -29,9 +29,9 @@ void DragForce::apply(const ForceInputs& in, ForceSum& sum, Diagnostics* diag) c
     case Kind::constant_cd:
       sum.force -= (in.air.density * in.speed_rel * k_) * in.v_rel;
       break;
-    case Kind::cd_of_re: {
+    case Kind::cd_of_flow: {
       const double re = reynolds(in.speed_rel, diameter_, in.air.kinematic_viscosity());
-      const double cd = cd_at(std::get<QuadraticDrag>(def_.model).cd, re);
+      const double cd = cd_at(std::get<QuadraticDrag>(def_.model).cd, re, in.speed_rel / in.air.speed_of_sound);
       sum.force -= (in.air.density * in.speed_rel * half_area_ * cd) * in.v_rel;
       if (diag) {
         diag->reynolds = re;
@@ -52,9 +52,17 @@ System::System(const Problem& p)
       constant_air_(p.atmosphere.model == AtmosphereModel::constant),
       wind_(p.wind),
       wind_layers_(!p.wind.layers.empty()) {
+  // A device replacing the body drag takes the body's drag model with it (below).
   const bool replaced = std::any_of(p.recovery.begin(), p.recovery.end(),
-                                    [](const RecoveryDevice& d) { return d.replaces_body_drag; });
-  if (p.drag && !magnus_owns_drag(p) && !replaced) forces_.emplace_back(DragForce(*p.drag, p.body.area, p.body.diameter));
+                                    [](const RecoveryDevice& d) { return d.replaces_body_drag; }) &&
+                        p.drag && !std::holds_alternative<StandardDrag>(p.drag->model);
+  if (p.drag && !magnus_owns_drag(p) && !replaced) {
+    if (const auto* sd = std::get_if<StandardDrag>(&p.drag->model)) {
+      forces_.emplace_back(StandardDragForce(*sd, p.body.diameter));
+    } else {
+      forces_.emplace_back(DragForce(*p.drag, p.body.area, p.body.diameter));
+    }
+  }
   if (p.spin) forces_.emplace_back(MagnusForce(p));
   if (p.rocket) add_rocket(p, forces_, breakpoints_, guide_);
   if (p.mass_rate) {
@@ -66,7 +74,7 @@ System::System(const Problem& p)
     breakpoints_.push_back(ejection_);
   }
   if (!p.recovery.empty()) {
-    // A device replacing the body drag takes the body's drag model with it (ramped out as it inflates).
+    // Ramped out as the replacing device inflates.
     std::optional<DragForce> body;
     if (replaced && p.drag && !magnus_owns_drag(p)) body.emplace(*p.drag, p.body.area, p.body.diameter);
     forces_.emplace_back(RecoveryForce(p.recovery, std::move(body)));
@@ -86,9 +94,11 @@ System::System(const Problem& p)
     if (const auto* lin = std::get_if<LinearDrag>(&p.drag->model)) {
       fast_ = Fast::drag;
       lin_ = lin->k;
-    } else if (const auto* c = std::get_if<ConstantCd>(&std::get<QuadraticDrag>(p.drag->model).cd)) {
-      fast_ = Fast::drag;
-      quad_ = 0.5 * atmosphere_.constant.density * p.body.area * c->cd;
+    } else if (const auto* q = std::get_if<QuadraticDrag>(&p.drag->model)) {
+      if (const auto* c = std::get_if<ConstantCd>(&q->cd)) {
+        fast_ = Fast::drag;
+        quad_ = 0.5 * atmosphere_.constant.density * p.body.area * c->cd;
+      }
     }
     if (fast_ == Fast::drag && cl) {
       // A constant C_L makes the lift independent of the spin rate: only its sign matters.
@@ -145,6 +155,7 @@ StateVec System::eval(double t, const StateVec& x, Diagnostics* diag, bool left)
   in.speed_rel = in.v_rel.norm();
   in.air = constant_air_ ? atmosphere_.constant : atmosphere_.at(in.r.y());
 
+  if (diag) diag->mach = in.speed_rel / in.air.speed_of_sound;
   ForceSum sum;
   for (const ForceModel& f : forces_) {
     std::visit([&](const auto& model) { model.apply(in, sum, diag); }, f);
@@ -166,6 +177,13 @@ StateVec System::eval(double t, const StateVec& x, Diagnostics* diag, bool left)
     dx.segment<3>(3) = a;
   }
   return dx;
+}
+
+double System::mach(const StateVec& x) const {
+  const double y = x[1];
+  const Vec3 v_rel = x.segment<3>(3) - (wind_layers_ ? wind_.at(y) : wind_.velocity);
+  const double c = constant_air_ ? atmosphere_.constant.speed_of_sound : atmosphere_.at(y).speed_of_sound;
+  return v_rel.norm() / c;
 }
 
 Diagnostics System::diagnostics(double t, const StateVec& x, bool left) const {

@@ -137,6 +137,11 @@ const std::array kSummaryColumns{
                     if (!r.sum.rocket) return {};
                     return r.c.force(r.sum.rocket->total_impulse);
                   }},
+    SummaryColumn{"max_mach",
+                  [](const SummaryRow& r) -> CsvValue {
+                    if (!r.sum.max_mach) return {};
+                    return *r.sum.max_mach;
+                  }},
     // The state where the run ended, always there; last, so the columns before keep their places.
     SummaryColumn{"final_time", [](const SummaryRow& r) { return r.end(time_of); }},
     SummaryColumn{"final_x", [](const SummaryRow& r) { return r.end(component<0>); }},
@@ -229,6 +234,7 @@ void summary_fields(JsonWriter& j, const Scenario& s, const Summary& sum) {
   j.field("steps", sum.steps);
   j.field("rhs_evals", sum.rhs_evals);
   if (sum.terminal_velocity) j.field("terminal_velocity", c.spd(*sum.terminal_velocity));
+  if (sum.max_mach) j.field("max_mach", *sum.max_mach);
   if (s.problem.spin) spin_fields(j, s.problem, sum);
   if (sum.rocket) rocket_fields(j, c, *sum.rocket);
   // The flight's events in time order; a device that never deployed has null figures.

@@ -30,7 +30,7 @@ struct Columns {
   }
 };
 
-// "t,x,y,z,vx,vy,vz,speed[,re,cd][,spin,cl][,mass][,thrust][,scenario][,event]"
+// "t,x,y,z,vx,vy,vz,speed[,re][,cd][,mach][,spin,cl][,mass][,thrust][,scenario][,event]"
 std::string trajectory_csv_header(const Columns& c, bool scenario_column);
 void append_trajectory_csv_row(std::string& out, const Scenario& s, const Columns& c, const Sample& row,
                                bool scenario_column);
