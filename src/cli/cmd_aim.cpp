@@ -109,10 +109,15 @@ int zero(const AimCliOptions& o, const io::Scenario& s, const AimOptions& ao, io
         fmt::format("--zero: must be > 0 {}, got {}", io::unit_symbol(io::Dim::length, s.units), o.zero));
   }
   const ZeroSolution z = aim_zero(s.problem, io::launch_family(s), d, ao);
+  const bool too_steep = !z.found && z.miss <= ao.miss_tol;  // a zero, but tilted by the look angle past 90 deg
   const std::string why =
-      fmt::format("unreachable: no elevation at {:g} {} crosses the line of sight {} {} downrange",
-                  io::from_si(launch_polar(s.problem).speed, io::Dim::speed, s.units),
-                  io::unit_symbol(io::Dim::speed, s.units), readable(len(d)), io::unit_symbol(io::Dim::length, s.units));
+      too_steep ? fmt::format("unreachable: the zero's {:.4g}° above the line of sight and the look angle give {:.4g}°, "
+                              "beyond 90°",
+                              z.sight_angle * kDeg, z.angle * kDeg)
+                : fmt::format("unreachable: no elevation at {:g} {} crosses the line of sight {} {} downrange",
+                              io::from_si(launch_polar(s.problem).speed, io::Dim::speed, s.units),
+                              io::unit_symbol(io::Dim::speed, s.units), readable(len(d)),
+                              io::unit_symbol(io::Dim::length, s.units));
   j.field("solve", "zero").field("zero", len(d)).field("status", z.found ? "hit" : "unreachable");
   if (z.found) {
     j.field("angle_deg", z.angle * kDeg);

@@ -380,6 +380,11 @@ Scenario derive_zeroed(const Checker& c, const ScenarioValues& v, const Scenario
   o.force_numeric = s.force_numeric;
   o.miss_tol = kZeroTolerance;
   const ZeroSolution z = aim_zero(s.problem, launch_family(holder), *v.launch.zero, o);
+  if (!z.found && z.miss <= kZeroTolerance) {
+    c.fail("launch.look_angle", fmt::format("with the zero's {:g} deg above the line of sight the elevation {:g} deg "
+                                            "is beyond 90 deg",
+                                            z.sight_angle * 180.0 / kPi, z.angle * 180.0 / kPi));
+  }
   if (!z.found) {
     c.fail("launch.zero", fmt::format("no elevation at {} crosses the line of sight {} downrange",
                                       c.show(*v.launch.speed, Dim::speed), c.show(*v.launch.zero, Dim::length)));

@@ -169,6 +169,10 @@ TEST(TableCliTest, ZeroAndAngleExcludeEachOther) {
   const RunResult aim = run_traj({"aim", kRifle, "--zero", "5000 yd"});
   EXPECT_EQ(aim.rc, 6) << aim.err;
   EXPECT_EQ(nlohmann::json::parse(aim.out).at("status"), "unreachable");
+  // A zero exists, but the look angle tilts it past vertical: no solution, saying so.
+  const RunResult steep = run_traj({"aim", "--set", "launch.speed=800", "--set", "launch.look_angle=89.999", "--zero", "100"});
+  EXPECT_EQ(steep.rc, 6) << steep.err;
+  EXPECT_NE(steep.err.find("and the look angle give 90.04°, beyond 90°"), std::string::npos) << steep.err;
 }
 
 TEST(TableCliTest, MoaAndMilAgainstHandComputation) {
