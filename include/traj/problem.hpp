@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "traj/atmosphere.hpp"
+#include "traj/forces/coriolis.hpp"
 #include "traj/forces/drag.hpp"
 #include "traj/forces/magnus.hpp"
 #include "traj/forces/mass_rate.hpp"
@@ -18,7 +19,14 @@ struct BodyDef {
   double mass = 1.0;      // kg, > 0
   double diameter = 0.0;  // m, reference length for Re and spin factor (0 = none)
   double area = 0.0;      // m^2, reference (frontal) area; 0 = none
-  double length = 0.0;    // m, cylinder length for Kutta-Joukowski lift (0 = none)
+  double length = 0.0;    // m, cylinder length for Kutta-Joukowski lift, bullet length for the twist (0 = none)
+};
+
+// A rifled barrel's twist, for the stability factor and the spin drift
+// estimate (traj/spin_drift.hpp); needs body mass, diameter and length.
+struct TwistDef {
+  double length = 0.0;      // m travelled per turn, > 0 ("1:10 in" is 0.254 m)
+  bool right_hand = true;   // right-hand twist drifts right (+z), left-hand left
 };
 
 struct LaunchDef {
@@ -50,10 +58,19 @@ struct WindLayer {
   Vec3 direction = Vec3::UnitX();  // unit vector of angle/azimuth (kept when the speed is 0: rockets)
 };
 
+// A wind that applies by downrange distance (the x coordinate), as shooters give it.
+struct WindSegment {
+  double until = 0.0;            // m, x coordinate where the segment ends; it starts where the previous one ends
+  Vec3 velocity = Vec3::Zero();  // m/s
+};
+
+// At most one of layers and segments is set (the scenario checks it).
 struct WindDef {
-  Vec3 velocity = Vec3::Zero();      // m/s, used below the first layer or when there are no layers
+  Vec3 velocity = Vec3::Zero();      // m/s, below the first layer, beyond the last segment, or everywhere
   std::vector<WindLayer> layers;     // sorted by altitude
-  Vec3 at(double altitude) const;
+  std::vector<WindSegment> segments; // sorted by `until`; segment i applies for until[i-1] <= x < until[i]
+  bool varies() const { return !layers.empty() || !segments.empty(); }
+  Vec3 at(const Vec3& position) const;  // the wind at a point: the one lookup
 };
 
 struct Problem {
@@ -68,9 +85,12 @@ struct Problem {
   SolverDef solver;
   std::optional<RocketDef> rocket;        // thrust and burning propellant; body.mass is the launch mass
   std::optional<MassRateDef> mass_rate;   // mass gathered/shed at zero absolute velocity
+  std::optional<EarthDef> earth;          // the Earth's rotation (Coriolis) when set
+  std::optional<TwistDef> twist;          // rifling twist: stability factor and spin drift (drag on)
 
   bool has_air_forces() const { return drag.has_value() || spin.has_value(); }
   bool has_mass_change() const { return rocket.has_value() || mass_rate.has_value(); }
+  bool has_coriolis() const { return earth.has_value() && earth->rotation != 0.0; }
 };
 
 }  // namespace traj

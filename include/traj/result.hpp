@@ -58,6 +58,8 @@ struct Summary {
   std::optional<double> launch_spin_factor; // S = r |omega0| / |v0 - wind| at launch (spin on)
   std::optional<std::string_view> cd_model; // the spin model whose C_D fit replaces drag.cd ("nathan", "ferguson"), when one does
   std::optional<RocketSummary> rocket;      // when a rocket is on
+  std::optional<double> stability_factor;   // Miller's Sg at the muzzle (body.twist and drag on)
+  std::optional<double> spin_drift;         // m along z at the end of the run, Litz's estimate (body.twist and drag on)
 };
 
 double impact_angle_deg(const Vec3& v);  // below the horizontal, positive when descending

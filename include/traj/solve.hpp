@@ -1,6 +1,8 @@
 #pragma once
 // The driver: picks the closed form or the integrator, owns step control,
 // sampling and events, and returns a summary with the reason the run ended.
+#include <string_view>
+
 #include "traj/problem.hpp"
 #include "traj/result.hpp"
 
@@ -13,6 +15,9 @@ struct SolveOptions {
 
 // True when the closed form applies (gravity only).
 bool closed_form_applies(const Problem& p);
+// Why it does not, for messages: "drag is on", "spin is on", "a rocket is on",
+// "mass_rate is on", "the Earth's rotation is on"; empty when it applies.
+std::string_view closed_form_blocker(const Problem& p);
 
 // Solves the problem. `sink` (may be empty) receives the samples in time order:
 // launch, every `interval` s, and the exact final row.

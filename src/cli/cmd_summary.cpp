@@ -81,7 +81,8 @@ int run(const SummaryOptions& o) {
       ++r.records;
       r.from_array = r.from_array || e.from_array;
       if (e.scenario && o.input.solver == SolverChoice::analytic && !closed_form_applies(e.scenario->problem)) {
-        e.error = fmt::format("{}: --solver analytic: the closed form does not apply (drag is on)", e.scenario->source);
+        e.error = fmt::format("{}: --solver analytic: the closed form does not apply ({})", e.scenario->source,
+                              closed_form_blocker(e.scenario->problem));
         e.scenario.reset();
       }
       if (e.scenario) {

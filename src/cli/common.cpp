@@ -46,7 +46,8 @@ std::vector<io::Scenario> ScenarioInput::load() const {
   }
   for (const io::Scenario& s : all) {
     if (solver == SolverChoice::analytic && !closed_form_applies(s.problem)) {
-      throw io::InputError(fmt::format("{}: --solver analytic: the closed form does not apply (drag or spin is on)", s.source));
+      throw io::InputError(fmt::format("{}: --solver analytic: the closed form does not apply ({})", s.source,
+                                       closed_form_blocker(s.problem)));
     }
   }
   return all;

@@ -155,7 +155,8 @@ io::Varier load_varier(const std::string& path, const ScenarioInput& in, const s
   }
   io::Varier v(text, src, overrides, paths);
   if (in.solver == SolverChoice::analytic && !closed_form_applies(v.base().problem)) {
-    throw io::InputError(fmt::format("{}: --solver analytic: the closed form does not apply (drag is on)", src.name));
+    throw io::InputError(fmt::format("{}: --solver analytic: the closed form does not apply ({})", src.name,
+                                     closed_form_blocker(v.base().problem)));
   }
   return v;
 }

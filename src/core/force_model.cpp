@@ -51,7 +51,7 @@ System::System(const Problem& p)
       atmosphere_(p.atmosphere),
       constant_air_(p.atmosphere.model == AtmosphereModel::constant),
       wind_(p.wind),
-      wind_layers_(!p.wind.layers.empty()) {
+      wind_varies_(p.wind.varies()) {
   if (p.drag && !magnus_owns_drag(p)) {
     if (const auto* sd = std::get_if<StandardDrag>(&p.drag->model)) {
       forces_.emplace_back(StandardDragForce(*sd, p.body.diameter));
@@ -65,12 +65,14 @@ System::System(const Problem& p)
     forces_.emplace_back(MassRateForce{*p.mass_rate});
     breakpoints_.push_back(p.mass_rate->duration);
   }
+  if (p.has_coriolis()) forces_.emplace_back(CoriolisForce(*p.earth));
   std::sort(breakpoints_.begin(), breakpoints_.end());
   // Fast path, decided once: plain drag (and a constant-C_L lift) as the only
-  // forces, in constant air without wind layers.
+  // forces, in constant air and a uniform wind, on a non-rotating Earth.
   const auto* cl = p.spin ? std::get_if<ConstantCl>(&p.spin->model) : nullptr;
   const bool lift_ok = !p.spin || (cl && p.spin->rate != 0.0 && p.body.area > 0.0);
-  if (p.drag && !guide_ && !p.rocket && !p.mass_rate && lift_ok && constant_air_ && !wind_layers_) {
+  if (p.drag && !guide_ && !p.rocket && !p.mass_rate && lift_ok && constant_air_ && !wind_varies_ &&
+      !p.has_coriolis()) {
     if (const auto* lin = std::get_if<LinearDrag>(&p.drag->model)) {
       fast_ = Fast::drag;
       lin_ = lin->k;
@@ -110,7 +112,7 @@ StateVec System::eval(double t, const StateVec& x, Diagnostics* diag, bool left)
   in.r = x.segment<3>(0);
   in.v = x.segment<3>(3);
   in.mass = x[6];
-  in.v_rel = in.v - (wind_layers_ ? wind_.at(in.r.y()) : wind_.velocity);
+  in.v_rel = in.v - (wind_varies_ ? wind_.at(in.r) : wind_.velocity);
   in.speed_rel = in.v_rel.norm();
   in.air = constant_air_ ? atmosphere_.constant : atmosphere_.at(in.r.y());
 
@@ -124,9 +126,9 @@ StateVec System::eval(double t, const StateVec& x, Diagnostics* diag, bool left)
   dx[0] = in.v[0];
   dx[1] = in.v[1];
   dx[2] = in.v[2];
-  dx[3] = sum.force[0] * inv_m;
-  dx[4] = sum.force[1] * inv_m - gravity_;
-  dx[5] = sum.force[2] * inv_m;
+  dx[3] = sum.force[0] * inv_m + sum.acceleration[0];
+  dx[4] = sum.force[1] * inv_m + sum.acceleration[1] - gravity_;
+  dx[5] = sum.force[2] * inv_m + sum.acceleration[2];
   dx[6] = sum.mass_rate;
   dx[7] = 0.0;
   if (guide_) {
@@ -140,7 +142,7 @@ StateVec System::eval(double t, const StateVec& x, Diagnostics* diag, bool left)
 
 double System::mach(const StateVec& x) const {
   const double y = x[1];
-  const Vec3 v_rel = x.segment<3>(3) - (wind_layers_ ? wind_.at(y) : wind_.velocity);
+  const Vec3 v_rel = x.segment<3>(3) - (wind_varies_ ? wind_.at(x.segment<3>(0)) : wind_.velocity);
   const double c = constant_air_ ? atmosphere_.constant.speed_of_sound : atmosphere_.at(y).speed_of_sound;
   return v_rel.norm() / c;
 }

@@ -8,6 +8,7 @@
 #include <variant>
 #include <vector>
 
+#include "forces/coriolis.hpp"
 #include "forces/drag.hpp"
 #include "forces/force.hpp"
 #include "forces/magnus.hpp"
@@ -21,7 +22,7 @@
 
 namespace traj {
 
-using ForceModel = std::variant<DragForce, StandardDragForce, MagnusForce, ThrustForce, MassRateForce>;
+using ForceModel = std::variant<DragForce, StandardDragForce, MagnusForce, ThrustForce, MassRateForce, CoriolisForce>;
 
 // Adds a rocket's thrust model, its breakpoints (burnout, curve points,
 // liftoff) and its launch guide (src/core/forces/thrust.cpp).
@@ -42,7 +43,7 @@ class System {
     return eval(t, x, nullptr);
   }
   Diagnostics diagnostics(double t, const StateVec& x, bool left = false) const;
-  // Mach number of the air-relative velocity at state x: |v - wind(y)| / c(y).
+  // Mach number of the air-relative velocity at state x: |v - wind(r)| / c(y).
   double mach(const StateVec& x) const;
   // dx/dt just before t (differs from operator() only at a breakpoint).
   StateVec left_limit(double t, const StateVec& x) const { return eval(t, x, nullptr, true); }
@@ -89,11 +90,11 @@ class System {
   AtmosphereDef atmosphere_;
   bool constant_air_;
   WindDef wind_;
-  bool wind_layers_;
+  bool wind_varies_;  // layers or segments: the wind depends on the position
   std::vector<ForceModel> forces_;
   std::vector<double> breakpoints_;
   std::optional<LaunchGuide> guide_;
-  // Fast path, decided once: constant air, no wind layers and drag as the only
+  // Fast path, decided once: constant air, a uniform wind and drag as the only
   // force, linear (F = -lin v_rel) or with constant Cd (F = -quad |v_rel| v_rel).
   enum class Fast { none, drag, drag_lift };
   Fast fast_ = Fast::none;

@@ -2,7 +2,12 @@
 
 namespace traj {
 
-Vec3 WindDef::at(double altitude) const {
+Vec3 WindDef::at(const Vec3& position) const {
+  for (const WindSegment& s : segments) {
+    if (position.x() < s.until) return s.velocity;
+  }
+  if (!segments.empty()) return velocity;
+  const double altitude = position.y();
   Vec3 w = velocity;
   for (const WindLayer& layer : layers) {
     if (altitude < layer.altitude) break;

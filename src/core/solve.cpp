@@ -6,6 +6,7 @@
 #include "force_model.hpp"
 #include "methods.hpp"
 #include "tracker.hpp"
+#include "traj/spin_drift.hpp"
 #include "traj/terminal.hpp"
 #include "traj/vacuum.hpp"
 
@@ -32,13 +33,23 @@ std::optional<double> terminal_for(const Problem& p) {
 void flag_overflow(Summary& s) {
   const bool finite = std::isfinite(s.time_of_flight) && std::isfinite(s.range) && s.apex.x.allFinite() &&
                       std::isfinite(s.apex.t) && s.impact.x.allFinite() && std::isfinite(s.impact.t) &&
-                      std::isfinite(s.max_speed) && std::isfinite(s.max_acceleration);
+                      std::isfinite(s.max_speed) && std::isfinite(s.max_acceleration) &&
+                      std::isfinite(s.stability_factor.value_or(0.0)) && std::isfinite(s.spin_drift.value_or(0.0));
   if (!finite) s.status = Status::non_finite;
 }
 
 }  // namespace
 
-bool closed_form_applies(const Problem& p) { return !p.has_air_forces() && !p.has_mass_change(); }
+bool closed_form_applies(const Problem& p) { return closed_form_blocker(p).empty(); }
+
+std::string_view closed_form_blocker(const Problem& p) {
+  if (p.drag) return "drag is on";
+  if (p.spin) return "spin is on";
+  if (p.rocket) return "a rocket is on";
+  if (p.mass_rate) return "mass_rate is on";
+  if (p.has_coriolis()) return "the Earth's rotation is on";
+  return {};
+}
 
 Summary integrate(const Problem& p, double interval, const SampleSink& sink) {
   const System sys(p);
@@ -53,6 +64,8 @@ Summary integrate(const Problem& p, double interval, const SampleSink& sink) {
     s.launch_spin_factor = launch_spin_factor(p);
     if (magnus_owns_drag(p)) s.cd_model = lift_model_name(p.spin->model);
   }
+  s.stability_factor = stability_factor(p);
+  s.spin_drift = spin_drift_at(p, s.time_of_flight);
   return s;
 }
 

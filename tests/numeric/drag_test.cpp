@@ -251,9 +251,24 @@ TEST(WindTest, DragActsOnAirRelativeVelocity) {
   WindDef w;
   w.velocity = Vec3(1, 0, 0);
   w.layers = {{10, Vec3(2, 0, 0)}, {20, Vec3(3, 0, 0)}};
-  EXPECT_EQ(w.at(5).x(), 1);
-  EXPECT_EQ(w.at(10).x(), 2);
-  EXPECT_EQ(w.at(25).x(), 3);
+  EXPECT_EQ(w.at(Vec3(0, 5, 0)).x(), 1);
+  EXPECT_EQ(w.at(Vec3(0, 10, 0)).x(), 2);
+  EXPECT_EQ(w.at(Vec3(0, 25, 0)).x(), 3);
+}
+
+TEST(WindTest, SegmentsApplyByDownrangeDistance) {
+  // Segment i applies from the previous `until` (inclusive) to its own (exclusive);
+  // beyond the last one the base velocity applies, whatever the altitude.
+  WindDef w;
+  w.velocity = Vec3(0, 0, 9);
+  w.segments = {{100, Vec3(0, 0, 1)}, {250, Vec3(0, 0, -2)}};
+  EXPECT_EQ(w.at(Vec3(-5, 3, 0)).z(), 1);
+  EXPECT_EQ(w.at(Vec3(99.999, 300, 0)).z(), 1);
+  EXPECT_EQ(w.at(Vec3(100, 0, 0)).z(), -2);
+  EXPECT_EQ(w.at(Vec3(249.9, 0, 0)).z(), -2);
+  EXPECT_EQ(w.at(Vec3(250, 0, 0)).z(), 9);
+  EXPECT_TRUE(w.varies());
+  EXPECT_FALSE(WindDef{}.varies());
 }
 
 }  // namespace

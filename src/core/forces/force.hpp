@@ -21,6 +21,7 @@ struct ForceInputs {
 // What the models add up to.
 struct ForceSum {
   Vec3 force = Vec3::Zero();  // N
+  Vec3 acceleration = Vec3::Zero();  // m/s^2, independent of the mass (Coriolis)
   double mass_rate = 0.0;     // kg/s, dm/dt
 };
 

@@ -85,7 +85,7 @@ bool magnus_owns_drag(const Problem& p) {
 }
 
 double launch_spin_factor(const Problem& p) {
-  const Vec3 v_rel = p.launch.velocity - p.wind.at(p.launch.position.y());
+  const Vec3 v_rel = p.launch.velocity - p.wind.at(p.launch.position);
   return spin_factor(p.body.diameter / 2.0, p.spin->rate, v_rel.norm());
 }
 
