@@ -4,8 +4,11 @@
 // diameters) and values checked against each other. Pure: no JSON, no files
 // (tables and motors were loaded by the parser and are shared), so a sweep
 // point costs one call.
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -15,6 +18,7 @@
 #include "traj/io/tables.hpp"
 #include "traj/flight_time.hpp"
 #include "traj/solve.hpp"
+#include "traj/spin_drift.hpp"
 #include "traj/vacuum.hpp"
 
 namespace traj::io::detail {
@@ -270,19 +274,106 @@ void derive_atmosphere(const Checker& c, const AtmosphereValues& v, Problem& p, 
   }
 }
 
+// cos and sin of an angle (rad), exact at the multiples of 90 deg: "from": 90
+// arrives as 90 pi/180, whose cosine is 6e-17 rather than 0.
+std::pair<double, double> cos_sin(double a) {
+  const double quarter = std::nearbyint(a / (kPi / 2));
+  if (std::fabs(a - quarter * (kPi / 2)) <= 1e-15 * std::max(1.0, std::fabs(a))) {
+    switch (static_cast<int>(std::fmod(std::fmod(quarter, 4.0) + 4.0, 4.0))) {
+      case 0: return {1.0, 0.0};
+      case 1: return {0.0, 1.0};
+      case 2: return {-1.0, 0.0};
+      default: return {0.0, -1.0};
+    }
+  }
+  return {std::cos(a), std::sin(a)};
+}
+
+// A wind given as `velocity`, or as `speed` and `from`: the direction it blows
+// from, measured like launch.azimuth from +x (downrange) toward +z (right),
+// so 0 is a headwind, 90 deg blows from the right toward -z, 180 deg is a
+// tailwind. None when neither is given.
+std::optional<Vec3> wind_vector(const Checker& c, const std::string& at, const std::optional<Vec3>& velocity,
+                                const OptD& speed, const OptD& from) {
+  const auto key = [&](std::string_view k) { return at.empty() ? std::string(k) : at + "." + std::string(k); };
+  if (velocity && (speed || from)) {
+    c.fail(key(speed ? "speed" : "from"), "give velocity, or speed and from, not both");
+  }
+  if (velocity) return *velocity;
+  if (!speed && !from) return std::nullopt;
+  if (!from) c.fail(key("from"), "required with speed (the direction the wind blows from)");
+  if (!speed) c.fail(key("speed"), "required with from");
+  c.non_negative(key("speed"), *speed, Dim::speed);
+  const auto [cf, sf] = cos_sin(*from);
+  return Vec3(-*speed * cf, 0.0, -*speed * sf);
+}
+
 void derive_wind(const Checker& c, const WindValues& w, Problem& p) {
   if (!w.present) return;
-  if (w.velocity) p.wind.velocity = *w.velocity;
+  if (const auto v = wind_vector(c, "wind", w.velocity, w.speed, w.from)) p.wind.velocity = *v;
+  if (!w.layers.empty() && !w.segments.empty()) {
+    c.fail("wind.segments", "give layers (by altitude) or segments (by downrange distance), not both");
+  }
   for (std::size_t i = 0; i < w.layers.size(); ++i) {
+    const WindLayerValues& l = w.layers[i];
     const std::string at = fmt::format("wind.layers[{}]", i);
-    const double altitude = c.required(at + ".altitude", w.layers[i].altitude);
-    if (!w.layers[i].velocity) c.fail(at + ".velocity", "required");
-    const WindLayer layer{altitude, *w.layers[i].velocity};
+    const double altitude = c.required(at + ".altitude", l.altitude);
+    const auto velocity = wind_vector(c, at, l.velocity, l.speed, l.from);
+    if (!velocity) c.fail(at + ".velocity", "required (or speed and from)");
+    const WindLayer layer{altitude, *velocity};
     if (!p.wind.layers.empty() && !(layer.altitude > p.wind.layers.back().altitude)) {
       c.fail(at + ".altitude", "layers must be in strictly increasing altitude");
     }
     p.wind.layers.push_back(layer);
   }
+  // Downrange distances are from the launch point; the core keys them by x.
+  for (std::size_t i = 0; i < w.segments.size(); ++i) {
+    const WindSegmentValues& g = w.segments[i];
+    const std::string at = fmt::format("wind.segments[{}]", i);
+    const bool last = i + 1 == w.segments.size();
+    if (!g.until && !last) c.fail(at + ".until", "required (only the last segment may run to the end of the flight)");
+    const double until = g.until.value_or(std::numeric_limits<double>::infinity());
+    c.positive(at + ".until", until, Dim::length);
+    if (!p.wind.segments.empty() && !(p.launch.position.x() + until > p.wind.segments.back().until)) {
+      c.fail(at + ".until", "segments must be in strictly increasing downrange distance");
+    }
+    const auto velocity = wind_vector(c, at, g.velocity, g.speed, g.from);
+    if (!velocity) c.fail(at + ".speed", "required (with from, or give velocity)");
+    p.wind.segments.push_back({p.launch.position.x() + until, *velocity});
+  }
+}
+
+void derive_earth(const Checker& c, const EarthValues& e, Problem& p) {
+  if (!e.present) return;
+  EarthDef d;
+  d.latitude = c.required("earth.latitude", e.latitude);
+  if (!(std::fabs(d.latitude) <= kPi / 2 + 1e-15)) {
+    c.fail("earth.latitude", fmt::format("must be between -90 and 90 deg, got {:g} deg", d.latitude * 180.0 / kPi));
+  }
+  d.latitude = std::clamp(d.latitude, -kPi / 2, kPi / 2);
+  d.azimuth = c.required("earth.azimuth", e.azimuth);
+  d.rotation = e.rotation.value_or(kEarthRotationRate);
+  c.non_negative("earth.rotation", d.rotation, Dim::angular_rate);
+  p.earth = d;
+}
+
+// After body, drag, launch and atmosphere: p.twist, from body.twist.
+void derive_twist(const Checker& c, const BodyValues& b, Problem& p) {
+  if (!b.twist) {
+    if (b.twist_direction) c.fail("body.twist_direction", "only used with body.twist");
+    return;
+  }
+  c.positive("body.twist", *b.twist, Dim::length);
+  const std::string_view why = "required with body.twist (Miller's stability factor needs mass, diameter and length)";
+  if (!b.mass && !b.weight) c.fail("body.mass", why);
+  if (p.body.diameter == 0.0) c.fail("body.diameter", why);
+  if (!b.length) c.fail("body.length", why);
+  TwistDef t;
+  t.length = *b.twist;
+  const std::string dir = b.twist_direction.value_or("right");
+  if (dir == "left") t.right_hand = false;
+  else if (dir != "right") c.fail("body.twist_direction", fmt::format("expected \"right\" or \"left\", got \"{}\"", dir));
+  p.twist = t;
 }
 
 void derive_solver(const Checker& c, const SolverValues& v, Problem& p, bool& force_numeric) {
@@ -333,8 +424,19 @@ void note_inert_settings(const ScenarioValues& v, Scenario& s) {
   if (!p.has_air_forces()) {
     bool wind = p.wind.velocity != Vec3::Zero();
     for (const WindLayer& l : p.wind.layers) wind = wind || l.velocity != Vec3::Zero();
+    for (const WindSegment& g : p.wind.segments) wind = wind || g.velocity != Vec3::Zero();
     if (wind) note("wind", "has no effect without drag or spin (nothing in the scenario feels the air)");
     if (v.atmosphere.present) note("atmosphere", "has no effect without drag or spin");
+  }
+  if (p.twist && !p.drag) note("body.twist", "has no effect without drag (spin drift is an aerodynamic effect)");
+  if (const auto sg = stability_factor(p); sg && *sg < 1.0) {
+    note("body.twist", fmt::format("stability factor {:.3g} < 1 at the muzzle: the bullet may tumble, and the spin "
+                                   "drift estimate assumes it does not", *sg));
+  }
+  if (p.earth && !p.has_coriolis()) note("earth", "has no effect with rotation 0");
+  if (!p.wind.segments.empty() && std::isinf(p.wind.segments.back().until) && (v.wind.velocity || v.wind.speed)) {
+    note(v.wind.velocity ? "wind.velocity" : "wind.speed",
+         "has no effect: the last of wind.segments runs to the end of the flight");
   }
   const bool fixed = p.solver.method == Method::rk4 || p.solver.method == Method::euler;
   if (fixed) {
@@ -379,6 +481,8 @@ Scenario derive(const ScenarioValues& v) {
   derive_mass_rate(c, v, p);
   derive_atmosphere(c, v.atmosphere, p, v.units);
   derive_wind(c, v.wind, p);
+  derive_earth(c, v.earth, p);
+  derive_twist(c, v.body, p);
   derive_solver(c, v.solver, p, s.force_numeric);
   if (v.output_present) {
     s.interval = v.output_interval.value_or(0.0);

@@ -55,6 +55,7 @@ const Scalar kScalars[] = {
     TRAJ_SCALAR("body.radius", Dim::length, body, radius),
     TRAJ_SCALAR("body.area", Dim::area, body, area),
     TRAJ_SCALAR("body.length", Dim::length, body, length),
+    TRAJ_SCALAR("body.twist", Dim::length, body, twist),
     TRAJ_SCALAR("launch.speed", Dim::speed, launch, speed),
     TRAJ_SCALAR("launch.angle", Dim::angle, launch, angle),
     TRAJ_SCALAR("launch.azimuth", Dim::angle, launch, azimuth),
@@ -92,6 +93,9 @@ const Scalar kScalars[] = {
     TRAJ_SCALAR("mass_rate.min_mass", Dim::mass, mass_rate, min_mass),
     TRAJ_SCALAR("mass_rate.max_mass", Dim::mass, mass_rate, max_mass),
     TRAJ_SCALAR("mass_rate.duration", Dim::time, mass_rate, duration),
+    TRAJ_SCALAR("earth.latitude", Dim::angle, earth, latitude),
+    TRAJ_SCALAR("earth.azimuth", Dim::angle, earth, azimuth),
+    TRAJ_SCALAR("earth.rotation", Dim::angular_rate, earth, rotation),
 };
 
 #undef TRAJ_SCALAR
@@ -137,6 +141,16 @@ std::optional<Dim> path_dimension(std::string_view path) {
   if (p.size() == 2 && p[0] == "wind" && component(p[1])) return Dim::speed;
   if (p.size() == 3 && p[0] == "wind" && p[1] == "velocity" && component(p[2])) return Dim::speed;
   if (p.size() == 4 && p[0] == "wind" && p[1] == "layers" && index_of(p[2]) && p[3] == "altitude") return Dim::length;
+  if (p.size() == 2 && p[0] == "wind" && p[1] == "speed") return Dim::speed;
+  if (p.size() == 2 && p[0] == "wind" && p[1] == "from") return Dim::angle;
+  if (p.size() == 4 && p[0] == "wind" && (p[1] == "layers" || p[1] == "segments") && index_of(p[2])) {
+    if (p[3] == "speed") return Dim::speed;
+    if (p[3] == "from") return Dim::angle;
+    if (p[1] == "segments" && p[3] == "until") return Dim::length;
+  }
+  if (p.size() == 5 && p[0] == "wind" && p[1] == "segments" && index_of(p[2]) && p[3] == "velocity" && component(p[4])) {
+    return Dim::speed;
+  }
   if (p.size() == 5 && p[0] == "wind" && p[1] == "layers" && index_of(p[2]) && p[3] == "velocity" && component(p[4])) {
     return Dim::speed;
   }
@@ -180,6 +194,21 @@ std::optional<ValueSetter> value_setter(const ScenarioValues& v, std::string_vie
                          }, *i};
     }
   }
+  // The wind's speed and from, at the top and in each layer or segment (not on "wind": [x, y, z]).
+  if (p.size() == 2 && p[0] == "wind" && !v.wind.array_form) {
+    if (p[1] == "speed") {
+      return ValueSetter{Dim::speed, [](ScenarioValues& w, double x, std::size_t, std::size_t) {
+                           w.wind.present = true;
+                           w.wind.speed = x;
+                         }};
+    }
+    if (p[1] == "from") {
+      return ValueSetter{Dim::angle, [](ScenarioValues& w, double x, std::size_t, std::size_t) {
+                           w.wind.present = true;
+                           w.wind.from = x;
+                         }};
+    }
+  }
   if (p.size() >= 4 && p[0] == "wind" && p[1] == "layers" && !v.wind.array_form) {
     const auto n = index_of(p[2]);
     if (!n || *n >= v.wind.layers.size()) return std::nullopt;
@@ -188,10 +217,46 @@ std::optional<ValueSetter> value_setter(const ScenarioValues& v, std::string_vie
                            w.wind.layers[a].altitude = x;
                          }, *n};
     }
+    if (p.size() == 4 && p[3] == "speed") {
+      return ValueSetter{Dim::speed, [](ScenarioValues& w, double x, std::size_t a, std::size_t) {
+                           w.wind.layers[a].speed = x;
+                         }, *n};
+    }
+    if (p.size() == 4 && p[3] == "from") {
+      return ValueSetter{Dim::angle, [](ScenarioValues& w, double x, std::size_t a, std::size_t) {
+                           w.wind.layers[a].from = x;
+                         }, *n};
+    }
     if (p.size() == 5 && p[3] == "velocity" && v.wind.layers[*n].velocity) {
       if (const auto i = component(p[4])) {
         return ValueSetter{Dim::speed, [](ScenarioValues& w, double x, std::size_t a, std::size_t b) {
                              (*w.wind.layers[a].velocity)[static_cast<int>(b)] = x;
+                           }, *n, *i};
+      }
+    }
+  }
+  if (p.size() >= 4 && p[0] == "wind" && p[1] == "segments" && !v.wind.array_form) {
+    const auto n = index_of(p[2]);
+    if (!n || *n >= v.wind.segments.size()) return std::nullopt;
+    if (p.size() == 4 && p[3] == "until") {
+      return ValueSetter{Dim::length, [](ScenarioValues& w, double x, std::size_t a, std::size_t) {
+                           w.wind.segments[a].until = x;
+                         }, *n};
+    }
+    if (p.size() == 4 && p[3] == "speed") {
+      return ValueSetter{Dim::speed, [](ScenarioValues& w, double x, std::size_t a, std::size_t) {
+                           w.wind.segments[a].speed = x;
+                         }, *n};
+    }
+    if (p.size() == 4 && p[3] == "from") {
+      return ValueSetter{Dim::angle, [](ScenarioValues& w, double x, std::size_t a, std::size_t) {
+                           w.wind.segments[a].from = x;
+                         }, *n};
+    }
+    if (p.size() == 5 && p[3] == "velocity" && v.wind.segments[*n].velocity) {
+      if (const auto i = component(p[4])) {
+        return ValueSetter{Dim::speed, [](ScenarioValues& w, double x, std::size_t a, std::size_t b) {
+                             (*w.wind.segments[a].velocity)[static_cast<int>(b)] = x;
                            }, *n, *i};
       }
     }

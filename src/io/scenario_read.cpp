@@ -40,7 +40,7 @@ UnitSystem read_units(const Reader& r) {
 void read_body(const Reader& root, BodyValues& b) {
   if (!root.has("body")) return;
   const Reader r = root.object("body");
-  r.allow({"mass", "weight", "diameter", "radius", "area", "length"});
+  r.allow({"mass", "weight", "diameter", "radius", "area", "length", "twist", "twist_direction"});
   b.present = true;
   b.mass = r.opt_quantity("mass", Dim::mass);
   b.weight = r.opt_quantity("weight", Dim::force);
@@ -48,6 +48,20 @@ void read_body(const Reader& root, BodyValues& b) {
   b.radius = r.opt_quantity("radius", Dim::length);
   b.area = r.opt_quantity("area", Dim::area);
   b.length = r.opt_quantity("length", Dim::length);
+  if (r.has("twist")) {
+    // Shooters write a twist as "1:10 in" (one turn in 10 inches); "10 in" says the same.
+    const json& t = r.at("twist");
+    if (t.is_string() && t.get_ref<const std::string&>().starts_with("1:")) {
+      const std::string text = t.get<std::string>();
+      if (!split_quantity(text.substr(2))) {
+        r.fail("twist", fmt::format("expected a length per turn (\"1:10 in\" or \"10 in\"), got \"{}\"", text));
+      }
+      b.twist = quantity_value(json(text.substr(2)), Dim::length, r.units(), r.path("twist"));
+    } else {
+      b.twist = r.quantity("twist", Dim::length);
+    }
+  }
+  b.twist_direction = r.opt_string("twist_direction");
 }
 
 void read_launch(const Reader& root, LaunchValues& l) {
@@ -121,16 +135,36 @@ void read_wind(const Reader& root, WindValues& w) {
     return;
   }
   const Reader r = root.object("wind");
-  r.allow({"velocity", "layers"});
+  r.allow({"velocity", "speed", "from", "layers", "segments"});
   w.velocity = opt_vec3(r, "velocity", Dim::speed);
-  if (!r.has("layers")) return;
-  const json& layers = r.at("layers");
-  if (!layers.is_array()) r.fail("layers", fmt::format("expected an array, got {}", describe(layers)));
-  for (std::size_t i = 0; i < layers.size(); ++i) {
-    const Reader l(layers[i], fmt::format("{}[{}]", r.path("layers"), i), r.units());
-    l.allow({"altitude", "velocity"});
-    w.layers.push_back({l.opt_quantity("altitude", Dim::length), opt_vec3(l, "velocity", Dim::speed)});
-  }
+  w.speed = r.opt_quantity("speed", Dim::speed);
+  w.from = r.opt_quantity("from", Dim::angle);
+  const auto each = [&](std::string_view key, auto&& read) {
+    if (!r.has(key)) return;
+    const json& list = r.at(key);
+    if (!list.is_array()) r.fail(key, fmt::format("expected an array, got {}", describe(list)));
+    for (std::size_t i = 0; i < list.size(); ++i) read(Reader(list[i], fmt::format("{}[{}]", r.path(key), i), r.units()));
+  };
+  each("layers", [&](const Reader& l) {
+    l.allow({"altitude", "velocity", "speed", "from"});
+    w.layers.push_back({l.opt_quantity("altitude", Dim::length), opt_vec3(l, "velocity", Dim::speed),
+                        l.opt_quantity("speed", Dim::speed), l.opt_quantity("from", Dim::angle)});
+  });
+  each("segments", [&](const Reader& l) {
+    l.allow({"until", "velocity", "speed", "from"});
+    w.segments.push_back({l.opt_quantity("until", Dim::length), opt_vec3(l, "velocity", Dim::speed),
+                          l.opt_quantity("speed", Dim::speed), l.opt_quantity("from", Dim::angle)});
+  });
+}
+
+void read_earth(const Reader& root, EarthValues& e) {
+  if (!root.has("earth")) return;
+  const Reader r = root.object("earth");
+  r.allow({"latitude", "azimuth", "rotation"});
+  e.present = true;
+  e.latitude = r.opt_quantity("latitude", Dim::angle);
+  e.azimuth = r.opt_quantity("azimuth", Dim::angle);
+  e.rotation = r.opt_quantity("rotation", Dim::angular_rate);
 }
 
 void read_spin(const Reader& root, SpinValues& s) {
@@ -204,7 +238,7 @@ void read_mass_rate(const Reader& root, MassRateValues& m) {
 ScenarioValues read_values(const json& j, const std::string& prefix, const SourceInfo& src, std::size_t index) {
   const Reader top(j, prefix, UnitSystem::si);
   top.allow({"name", "units", "case", "gravity", "body", "launch", "target", "drag", "atmosphere", "wind", "spin",
-             "solver", "output", "rocket", "mass_rate"});
+             "solver", "output", "rocket", "mass_rate", "earth"});
   ScenarioValues v;
   v.prefix = prefix;
   v.source = src.name;
@@ -235,6 +269,7 @@ ScenarioValues read_values(const json& j, const std::string& prefix, const Sourc
   }
   read_rocket(r, v.rocket, src);
   read_mass_rate(r, v.mass_rate);
+  read_earth(r, v.earth);
   return v;
 }
 

@@ -30,6 +30,8 @@ struct BodyValues {
   OptD radius;    // m
   OptD area;      // m^2
   OptD length;    // m
+  OptD twist;     // m per turn ("1:10 in" and "10 in" alike)
+  std::optional<std::string> twist_direction;  // "right" or "left", as written
 };
 
 struct LaunchValues {
@@ -71,13 +73,32 @@ struct AtmosphereValues {
 struct WindLayerValues {
   OptD altitude;                 // m
   std::optional<Vec3> velocity;  // m/s
+  OptD speed;                    // m/s, with `from` instead of velocity
+  OptD from;                     // rad, the direction it blows from (0 headwind, 90 deg from the right)
+};
+
+struct WindSegmentValues {
+  OptD until;                    // m downrange of the launch point
+  std::optional<Vec3> velocity;  // m/s
+  OptD speed;                    // m/s
+  OptD from;                     // rad
 };
 
 struct WindValues {
   bool present = false;
   bool array_form = false;       // "wind": [x, y, z]
   std::optional<Vec3> velocity;  // m/s
+  OptD speed;                    // m/s
+  OptD from;                     // rad
   std::vector<WindLayerValues> layers;
+  std::vector<WindSegmentValues> segments;
+};
+
+struct EarthValues {
+  bool present = false;
+  OptD latitude;  // rad
+  OptD azimuth;   // rad, bearing of +x from true north
+  OptD rotation;  // rad/s
 };
 
 struct SpinValues {
@@ -148,6 +169,7 @@ struct ScenarioValues {
   bool output_present = false;
   RocketValues rocket;
   MassRateValues mass_rate;
+  EarthValues earth;
 };
 
 // The parser: one scenario object to values. Checks keys, types and units

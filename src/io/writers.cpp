@@ -133,6 +133,17 @@ const std::array kSummaryColumns{
                     if (!r.sum.max_mach) return {};
                     return *r.sum.max_mach;
                   }},
+    // Twist fields: empty without body.twist (or without drag).
+    SummaryColumn{"stability_factor",
+                  [](const SummaryRow& r) -> CsvValue {
+                    if (!r.sum.stability_factor) return {};
+                    return *r.sum.stability_factor;
+                  }},
+    SummaryColumn{"spin_drift",
+                  [](const SummaryRow& r) -> CsvValue {
+                    if (!r.sum.spin_drift) return {};
+                    return r.c.len(*r.sum.spin_drift);
+                  }},
 };
 
 void state_fields(JsonWriter& j, const Conv& c, const StateVec& x) {
@@ -201,6 +212,8 @@ void summary_fields(JsonWriter& j, const Scenario& s, const Summary& sum) {
   j.field("rhs_evals", sum.rhs_evals);
   if (sum.terminal_velocity) j.field("terminal_velocity", c.spd(*sum.terminal_velocity));
   if (sum.max_mach) j.field("max_mach", *sum.max_mach);
+  if (sum.stability_factor) j.field("stability_factor", *sum.stability_factor);
+  if (sum.spin_drift) j.field("spin_drift", c.len(*sum.spin_drift));
   if (s.problem.spin) spin_fields(j, s.problem, sum);
   if (sum.rocket) rocket_fields(j, c, *sum.rocket);
 }

@@ -32,12 +32,12 @@ TEST(BallisticsCliTest, MachColumnAndMaxMach) {
   const RunResult s = run_traj({"summary", "-"}, kBareBc);
   ASSERT_EQ(s.rc, 0) << s.err;
   EXPECT_NEAR(field(s.out, "max_mach"), 800.0 / kC15, 1e-12) << s.out;  // at the muzzle
-  // The CSV summary appends max_mach as its last column.
+  // The CSV summary appends max_mach after the columns before it.
   const RunResult c = run_traj({"summary", "--format", "csv", "-"}, kBareBc);
   ASSERT_EQ(c.rc, 0) << c.err;
   const auto cl = lines(c.out);
   ASSERT_EQ(cl.size(), 2u);
-  EXPECT_EQ(cl[0].substr(cl[0].rfind(',') + 1), "max_mach");
+  EXPECT_NE(cl[0].find(",total_impulse,max_mach,"), std::string::npos) << cl[0];  // after the rocket columns
   EXPECT_NEAR(csv_value(cl[0], cl[1], "max_mach"), 800.0 / kC15, 1e-12);
   // Without drag there is no Mach column and no max_mach.
   const RunResult v = run_traj({"summary", "--format", "csv", "--set", "launch.speed=10"});

@@ -180,7 +180,9 @@ TEST(DeriveEquivalenceTest, EveryShippedScenarioEveryPath) {
   EXPECT_GT(compared, 2000u);
   EXPECT_GT(direct, 1000u);
   EXPECT_GT(invalid, 200u);
-  EXPECT_LT(invalid, compared / 2);
+  // Keys that need a companion (earth.latitude and earth.azimuth, body.twist and
+  // body.length) are invalid alone, so most scenarios reject them: at most 3/5.
+  EXPECT_LT(invalid, compared * 3 / 5);
   std::printf("compared %zu points (%zu direct paths), %zu invalid\n", compared, direct, invalid);
 }
 

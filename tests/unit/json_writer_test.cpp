@@ -66,7 +66,7 @@ TEST(SummaryCsvTest, RowsHaveTheHeaderWidth) {
   const std::string header = summary_csv_header();
   const auto width = [](const std::string& line) { return std::count(line.begin(), line.end(), ','); };
   EXPECT_EQ(header.rfind("name,status,solver,units,case,time_of_flight,range,", 0), 0u) << header;
-  EXPECT_EQ(width(header), 32) << header;  // 33 columns
+  EXPECT_EQ(width(header), 34) << header;  // 33 columns
   for (const char* f : {"same_level_si.json", "golf_slice.json", "model_rocket.json"}) {
     const auto scenarios = load_scenarios(std::string(TRAJ_SOURCE_DIR) + "/scenarios/" + f, {});
     ASSERT_EQ(scenarios.size(), 1u) << f;
