@@ -120,6 +120,15 @@ const Extreme kExtremes[] = {
      {"step_underflow", "non_finite"}},
     {"MachTableFlight", R"({"launch":{"speed":800,"angle":2},)" BALL R"(,"drag":{"cd_table":")" TRAJ_SOURCE_DIR R"(/data/g7.csv"}})",
      {"impact"}},
+    // The Earth's rotation and the twist at their extremes.
+    {"EarthSpinningWildly", R"({"launch":{"speed":800,"angle":45},"earth":{"latitude":45,"azimuth":90,"rotation":1e300}})",
+     {"step_underflow", "non_finite"}},
+    {"EarthBarelyTurning", R"({"launch":{"speed":800,"angle":45},"earth":{"latitude":-90,"azimuth":1e300,"rotation":1e-300}})",
+     {"impact"}},
+    {"TwistOfAnAtom", R"({"launch":{"speed":800,"angle":2},"body":{"mass":0.01,"diameter":0.0078,"length":0.03,"twist":1e-300},"drag":{"model":"G7","bc":0.3}})",
+     {"non_finite"}},  // Sg overflows: said so, and no inf printed
+    {"WindSegmentsFarApart", R"({"launch":{"speed":800,"angle":2},"drag":{"model":"G7","bc":0.3},"wind":{"segments":[{"until":1e-300,"speed":1e300,"from":90},{"until":1e300,"speed":3,"from":1e300}]}})",
+     {"non_finite", "step_underflow"}},  // the 1e300 wind blows at the muzzle (x = 0 < 1e-300)
 };
 #undef BALL
 
