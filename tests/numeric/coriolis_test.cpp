@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "force_model.hpp"
 #include "traj/forces/coriolis.hpp"
@@ -38,6 +39,7 @@ Problem vacuum(double latitude_deg, double azimuth_deg) {
 Summary run(const Problem& p) {
   const Summary s = solve(p, SolveOptions{}, nullptr);
   EXPECT_EQ(s.status, Status::impact);
+  if (!s.impact) throw std::runtime_error("no impact");  // gtest reports it as a failure
   EXPECT_EQ(s.solver, "numeric");  // the closed form has no Coriolis term
   return s;
 }
@@ -68,7 +70,7 @@ TEST(CoriolisTest, DroppedBodyFallsEast) {
     const double t = std::sqrt(2 * h / kG);
     const double east = kW * kG * t * t * t * std::cos(lat * kPi / 180) / 3.0;
     SCOPED_TRACE(lat);
-    EXPECT_NEAR(s.impact.x[0], east, kFirstOrderRel * east);
+    EXPECT_NEAR(s.impact->x[0], east, kFirstOrderRel * east);
   }
 }
 
@@ -84,7 +86,7 @@ TEST(CoriolisTest, VerticalShotLandsWest) {
     // The west unit vector in the frame, from the bearing of +x: east = sin(az) x + cos(az) z.
     const double a = az * kPi / 180;
     const Vec3 west_dir(-std::sin(a), 0.0, -std::cos(a));
-    const Vec3 r(s.impact.x[0], 0.0, s.impact.x[2]);
+    const Vec3 r(s.impact->x[0], 0.0, s.impact->x[2]);
     SCOPED_TRACE(az);
     EXPECT_NEAR(r.dot(west_dir), west, kFirstOrderRel * west);
     // Nothing north-south at first order: the residual is second order, (Omega t) of the west one.
@@ -111,11 +113,11 @@ TEST(CoriolisTest, HorizontalShotDriftsRightInTheNorth) {
     p.launch.position = Vec3(0, h, 0);
     p.launch.velocity = Vec3(v, 0, 0);
     const Summary s = run(p);
-    const double z = linear_drift(s.impact.t, v, lat, 0.0);
-    EXPECT_GT(s.impact.x[2], 0.16);  // right, about 17 cm
-    EXPECT_NEAR(s.impact.x[2], z, 1e-7 * z);
+    const double z = linear_drift(s.impact->t, v, lat, 0.0);
+    EXPECT_GT(s.impact->x[2], 0.16);  // right, about 17 cm
+    EXPECT_NEAR(s.impact->x[2], z, 1e-7 * z);
     // The flight time differs from the vacuum one at second order only.
-    EXPECT_NEAR(s.impact.t, std::sqrt(2 * h / kG), 1e-6 * s.impact.t);
+    EXPECT_NEAR(s.impact->t, std::sqrt(2 * h / kG), 1e-6 * s.impact->t);
   }
   // Fired east: the Eotvos effect lifts the shot (first order), so the time
   // changes; at that time z1 still holds to the second-order term
@@ -125,11 +127,11 @@ TEST(CoriolisTest, HorizontalShotDriftsRightInTheNorth) {
     p.launch.position = Vec3(0, h, 0);
     p.launch.velocity = Vec3(v, 0, 0);
     const Summary s = run(p);
-    const double z = linear_drift(s.impact.t, v, lat, kPi / 2);
-    EXPECT_NEAR(s.impact.x[2], z, 2e-6 * z);
+    const double z = linear_drift(s.impact->t, v, lat, kPi / 2);
+    EXPECT_NEAR(s.impact->x[2], z, 2e-6 * z);
     // Eotvos: the flight is longer than in vacuum by about Omega cos(phi) v t / g.
     const double t0 = std::sqrt(2 * h / kG);
-    EXPECT_NEAR(s.impact.t - t0, kW * std::cos(lat) * v * t0 / kG, 0.05 * (s.impact.t - t0));
+    EXPECT_NEAR(s.impact->t - t0, kW * std::cos(lat) * v * t0 / kG, 0.05 * (s.impact->t - t0));
   }
   // South of the equator the drift is to the left.
   {
@@ -137,9 +139,9 @@ TEST(CoriolisTest, HorizontalShotDriftsRightInTheNorth) {
     p.launch.position = Vec3(0, h, 0);
     p.launch.velocity = Vec3(v, 0, 0);
     const Summary s = run(p);
-    const double z = linear_drift(s.impact.t, v, -lat, 0.0);
-    EXPECT_LT(s.impact.x[2], -0.16);
-    EXPECT_NEAR(s.impact.x[2], z, 1e-7 * std::fabs(z));
+    const double z = linear_drift(s.impact->t, v, -lat, 0.0);
+    EXPECT_LT(s.impact->x[2], -0.16);
+    EXPECT_NEAR(s.impact->x[2], z, 1e-7 * std::fabs(z));
   }
 }
 
@@ -154,19 +156,23 @@ TEST(CoriolisTest, ZeroRotationIsNoEarth) {
     p.drag = DragDef{QuadraticDrag{ConstantCd{0.3}}};
     if (isa) p.atmosphere.model = AtmosphereModel::isa;
     p.launch.velocity = 800.0 * Vec3(std::cos(kPi / 4), std::sin(kPi / 4), 0);
+    p.solver.max_time = 300.0;  // a 70 s flight
     const Summary a = solve(p, SolveOptions{}, nullptr);
+    ASSERT_TRUE(a.impact.has_value());
     EarthDef e;
     e.latitude = 0.7;
     e.azimuth = 1.1;
     e.rotation = 0.0;
     p.earth = e;
     const Summary b = solve(p, SolveOptions{}, nullptr);
-    EXPECT_EQ(a.impact.x, b.impact.x);
+    ASSERT_TRUE(b.impact.has_value());
+    EXPECT_EQ(a.impact->x, b.impact->x);
     EXPECT_EQ(a.steps, b.steps);
     // And with the rotation on, it does move.
     p.earth->rotation = kEarthRotationRate;
     const Summary c = solve(p, SolveOptions{}, nullptr);
-    EXPECT_GT(std::fabs(c.impact.x[2] - a.impact.x[2]), 1.0);
+    ASSERT_TRUE(c.impact.has_value());
+    EXPECT_GT(std::fabs(c.impact->x[2] - a.impact->x[2]), 1.0);
   }
 }
 
@@ -177,7 +183,7 @@ TEST(CoriolisTest, CoriolisDoesNoWork) {
   p.solver.max_time = 200.0;  // a 72 s flight
   const Summary s = run(p);
   const double v0 = p.launch.velocity.norm();
-  EXPECT_NEAR(velocity(s.impact.x).norm(), v0, 1e-9 * v0);  // impact at the launch height
+  EXPECT_NEAR(velocity(s.impact->x).norm(), v0, 1e-9 * v0);  // impact at the launch height
 }
 
 }  // namespace

@@ -65,8 +65,16 @@ TEST(JsonWriterTest, UnbalancedCloseThrows) {
 TEST(SummaryCsvTest, RowsHaveTheHeaderWidth) {
   const std::string header = summary_csv_header();
   const auto width = [](const std::string& line) { return std::count(line.begin(), line.end(), ','); };
-  EXPECT_EQ(header.rfind("name,status,solver,units,case,time_of_flight,range,", 0), 0u) << header;
-  EXPECT_EQ(width(header), 34) << header;  // 33 columns
+  // Columns are appended: the ones before keep their places.
+  EXPECT_EQ(header.rfind("name,status,solver,units,case,time_of_flight,range,apex_time,apex_height,apex_x,apex_z,"
+                         "impact_time,impact_x,impact_y,impact_z,impact_vx,impact_vy,impact_vz,impact_speed,"
+                         "impact_angle_deg,max_speed,steps,rhs_evals,terminal_velocity,spin_factor,max_acceleration,"
+                         "liftoff_time,burnout_time,burnout_speed,burnout_altitude,burnout_mass,total_impulse,max_mach,"
+                         "final_time,final_x,final_y,final_z,final_vx,final_vy,final_vz,final_speed,stability_factor,spin_drift\n",
+                         0),
+            0u)
+      << header;
+  EXPECT_EQ(width(header), 42) << header;  // 43 columns
   for (const char* f : {"same_level_si.json", "golf_slice.json", "model_rocket.json"}) {
     const auto scenarios = load_scenarios(std::string(TRAJ_SOURCE_DIR) + "/scenarios/" + f, {});
     ASSERT_EQ(scenarios.size(), 1u) << f;
@@ -85,6 +93,21 @@ TEST(SummaryCsvTest, RowsHaveTheHeaderWidth) {
     EXPECT_EQ(quoted.rfind("\"a,b\",", 0), 0u) << quoted;
     EXPECT_EQ(width(quoted), width(header) + 1) << f;  // the comma inside the quotes
   }
+}
+
+// Every CSV text field: control characters shown as in messages, so no raw
+// NUL, tab or line break reaches the output; quoted when it holds a comma or quote.
+TEST(CsvFieldTest, ControlCharactersAreEscaped) {
+  const auto field = [](std::string_view v) {
+    std::string out;
+    append_csv_field(out, v);
+    return out;
+  };
+  EXPECT_EQ(field("plain name"), "plain name");
+  EXPECT_EQ(field(std::string_view("a\0b", 3)), "a\\x00b");
+  EXPECT_EQ(field("line\nbreak\r\tx\x1f\x7f"), "line\\nbreak\\r\\tx\\x1f\\x7f");
+  EXPECT_EQ(field("a,\"b\"\n"), "\"a,\"\"b\"\"\\n\"");
+  EXPECT_EQ(field("caf\xc3\xa9"), "caf\xc3\xa9");  // UTF-8 passes through
 }
 
 // --precision: every writer's numbers in N significant digits; integers and
