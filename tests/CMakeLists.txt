@@ -65,6 +65,21 @@ else()
 endif()
 set_tests_properties(plot.svg_xml PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
 
+# The independent point-mass reference (tests/reference/README.md): Debian's
+# python3 with python3-scipy; skips (77) when scipy is not importable.
+if(EXISTS /usr/bin/python3)
+  set(TRAJ_REFERENCE_PYTHON /usr/bin/python3)
+elseif(Python3_FOUND)
+  set(TRAJ_REFERENCE_PYTHON ${Python3_EXECUTABLE})
+endif()
+if(TRAJ_REFERENCE_PYTHON)
+  add_test(NAME reference.g7_point_mass COMMAND ${TRAJ_REFERENCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reference/compare_table.py
+                                                $<TARGET_FILE:traj> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(reference.g7_point_mass PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+else()
+  message(STATUS "python3 not found: the reference test reference.g7_point_mass is not registered")
+endif()
+
 # Hardening (README "Hardening"): numerical extremes and output safety, each
 # case bounded in time so a hang fails instead of stalling CI.
 file(GLOB TRAJ_HARDENING_TESTS CONFIGURE_DEPENDS hardening/*.cpp)
@@ -78,4 +93,12 @@ foreach(bad ${TRAJ_BAD_INPUTS})
   get_filename_component(stem ${bad} NAME_WE)
   add_test(NAME bad_input.${stem} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/check.sh $<TARGET_FILE:traj> ${bad})
   set_tests_properties(bad_input.${stem} PROPERTIES TIMEOUT 60)
+endforeach()
+
+# --shard: four shards through GNU parallel concatenate to the single run
+# (skips, 77, without parallel); --shard auto from Slurm/Kubernetes variables.
+foreach(mode parallel auto)
+  add_test(NAME shard.${mode} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/shard/check_shards.sh $<TARGET_FILE:traj>
+                                      ${PROJECT_SOURCE_DIR}/scenarios/same_level_si.json ${mode})
+  set_tests_properties(shard.${mode} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endforeach()

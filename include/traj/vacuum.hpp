@@ -5,6 +5,7 @@
 
 #include "traj/problem.hpp"
 #include "traj/result.hpp"
+#include "traj/solve.hpp"
 
 namespace traj {
 
@@ -34,11 +35,13 @@ class VacuumFlight {
   double apex_height() const;                      // m, absolute altitude at apex_time()
   double range() const;                            // m, the book's R: horizontal distance at end_time()
 
-  // Writes samples every `interval` s from launch, plus the exact final row.
-  Summary run(double interval, const SampleSink& sink) const;
+  // Writes samples every `interval` s from launch, plus the exact final row,
+  // and the rows of `grid` to `rows` (at t = distance / horizontal speed).
+  Summary run(double interval, const SampleSink& sink, const DownrangeGrid& grid = {},
+              const DownrangeSink& rows = {}) const;
 
  private:
-  Vec3 r0_, v0_;
+  Vec3 r0_, v0_, down_;
   double g_, m_, end_y_, T_, t_apex_;
   bool reaches_ = true;
 };

@@ -59,10 +59,11 @@ std::string_view closed_form_blocker(const Problem& p) {
   return {};
 }
 
-Summary integrate(const Problem& p, double interval, const SampleSink& sink) {
+Summary integrate(const Problem& p, double interval, const SampleSink& sink, const DownrangeGrid& grid,
+                  const DownrangeSink& rows) {
   const System sys(p);
   const StateVec x0 = make_state(p.launch.position, p.launch.velocity, p.body.mass);
-  Tracker tr(p, sys, interval, sink, x0);
+  Tracker tr(p, sys, interval, sink, x0, grid, rows);
   const DriveCounts n = drive_method(p, sys, tr);
   Summary s = tr.summary();
   s.steps = n.steps;
@@ -77,9 +78,10 @@ Summary integrate(const Problem& p, double interval, const SampleSink& sink) {
   return s;
 }
 
-Summary solve(const Problem& p, const SolveOptions& opt, const SampleSink& sink) {
-  Summary s = closed_form_applies(p) && !opt.force_numeric ? VacuumFlight(p).run(opt.interval, sink)
-                                                            : integrate(p, opt.interval, sink);
+Summary solve(const Problem& p, const SolveOptions& opt, const SampleSink& sink, const DownrangeGrid& grid,
+              const DownrangeSink& rows) {
+  Summary s = closed_form_applies(p) && !opt.force_numeric ? VacuumFlight(p).run(opt.interval, sink, grid, rows)
+                                                            : integrate(p, opt.interval, sink, grid, rows);
   flag_overflow(s);
   return s;
 }

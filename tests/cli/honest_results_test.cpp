@@ -286,11 +286,12 @@ TEST(MonteCarloHonestTest, HugeSampleCountRefusedAtOnce) {
   EXPECT_TRUE(r.out.empty());
   EXPECT_TRUE(std::filesystem::is_empty(dir));  // neither output was started
   EXPECT_LT(wall, 30.0);  // refused before the first sample (a run would take hours), not a timing test
-  // The cap is on what one process keeps: a shard's share (10^9 / 99 samples is still above it).
+  // The cap is on what one process keeps: a shard's share (shard 0 of 99: samples 0 to floor(10^9 / 99) - 1,
+  // still above it).
   const RunResult s = run_traj({"montecarlo", "--set", "launch.speed=50", "--samples", "1000000000", "--shard",
                                 "0/99", "--vary-normal", "launch.speed=50,1"});
   EXPECT_EQ(s.rc, 2);
-  EXPECT_NE(s.err.find("--samples 1000000000: 10101011 samples in this run"), std::string::npos) << s.err;
+  EXPECT_NE(s.err.find("--samples 1000000000: 10101010 samples in this run"), std::string::npos) << s.err;
   std::filesystem::remove_all(dir);
 }
 
