@@ -3,6 +3,7 @@
 // sampling and events, and returns a summary with the reason the run ended.
 #include <functional>
 #include <limits>
+#include <string_view>
 
 #include "traj/problem.hpp"
 #include "traj/result.hpp"
@@ -31,6 +32,9 @@ struct SolveOptions {
 
 // True when the closed form applies (gravity only).
 bool closed_form_applies(const Problem& p);
+// Why it does not, for messages: "drag is on", "spin is on", "a rocket is on",
+// "mass_rate is on", "the Earth's rotation is on"; empty when it applies.
+std::string_view closed_form_blocker(const Problem& p);
 
 // Solves the problem. `sink` (may be empty) receives the samples in time order:
 // launch, every `interval` s, and the exact final row; `rows` (may be empty)

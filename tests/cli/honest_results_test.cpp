@@ -137,7 +137,8 @@ TEST(SayWhatHappenedTest, StoppedByMaxTimeHasNoImpactButAFinalState) {
   }
   EXPECT_EQ(csv_value(ls[0], ls[1], "final_time"), 2.0);
   EXPECT_NEAR(csv_value(ls[0], ls[1], "final_y"), v * 2 - 0.5 * 9.8 * 4, 1e-9 * v);
-  EXPECT_EQ(ls[0].substr(ls[0].rfind(",final_time")), ",final_time,final_x,final_y,final_z,final_vx,final_vy,final_vz,final_speed");
+  EXPECT_EQ(ls[0].substr(ls[0].rfind(",final_time")),
+            ",final_time,final_x,final_y,final_z,final_vx,final_vy,final_vz,final_speed,stability_factor,spin_drift");
 }
 
 TEST(SayWhatHappenedTest, DownwardOrLevelLaunchHasNoApex) {

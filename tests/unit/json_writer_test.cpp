@@ -65,16 +65,16 @@ TEST(JsonWriterTest, UnbalancedCloseThrows) {
 TEST(SummaryCsvTest, RowsHaveTheHeaderWidth) {
   const std::string header = summary_csv_header();
   const auto width = [](const std::string& line) { return std::count(line.begin(), line.end(), ','); };
-  // The columns before the final state keep their places; final_* come last.
+  // Columns are appended: the ones before keep their places.
   EXPECT_EQ(header.rfind("name,status,solver,units,case,time_of_flight,range,apex_time,apex_height,apex_x,apex_z,"
                          "impact_time,impact_x,impact_y,impact_z,impact_vx,impact_vy,impact_vz,impact_speed,"
                          "impact_angle_deg,max_speed,steps,rhs_evals,terminal_velocity,spin_factor,max_acceleration,"
                          "liftoff_time,burnout_time,burnout_speed,burnout_altitude,burnout_mass,total_impulse,max_mach,"
-                         "final_time,final_x,final_y,final_z,final_vx,final_vy,final_vz,final_speed\n",
+                         "final_time,final_x,final_y,final_z,final_vx,final_vy,final_vz,final_speed,stability_factor,spin_drift\n",
                          0),
             0u)
       << header;
-  EXPECT_EQ(width(header), 40) << header;  // 41 columns
+  EXPECT_EQ(width(header), 42) << header;  // 43 columns
   for (const char* f : {"same_level_si.json", "golf_slice.json", "model_rocket.json"}) {
     const auto scenarios = load_scenarios(std::string(TRAJ_SOURCE_DIR) + "/scenarios/" + f, {});
     ASSERT_EQ(scenarios.size(), 1u) << f;
