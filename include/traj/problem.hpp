@@ -1,11 +1,13 @@
 #pragma once
 // Definition structs: read-only input to the solvers, SI units on every field.
 // The io layer fills these from a scenario; the core never sees a unit string.
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "traj/atmosphere.hpp"
+#include "traj/forces/coriolis.hpp"
 #include "traj/forces/drag.hpp"
 #include "traj/forces/magnus.hpp"
 #include "traj/forces/mass_rate.hpp"
@@ -19,13 +21,35 @@ struct BodyDef {
   double mass = 1.0;      // kg, > 0
   double diameter = 0.0;  // m, reference length for Re and spin factor (0 = none)
   double area = 0.0;      // m^2, reference (frontal) area; 0 = none
-  double length = 0.0;    // m, cylinder length for Kutta-Joukowski lift (0 = none)
+  double length = 0.0;    // m, cylinder length for Kutta-Joukowski lift, bullet length for the twist (0 = none)
+};
+
+// A rifled barrel's twist, for the stability factor and the spin drift
+// estimate (traj/spin_drift.hpp); needs body mass, diameter and length.
+struct TwistDef {
+  double length = 0.0;      // m travelled per turn, > 0 ("1:10 in" is 0.254 m)
+  bool right_hand = true;   // right-hand twist drifts right (+z), left-hand left
 };
 
 struct LaunchDef {
   Vec3 position = Vec3::Zero();  // m; y is altitude above the ground
   Vec3 velocity = Vec3::Zero();  // m/s
   Vec3 direction = Vec3::UnitX();  // unit vector of angle/azimuth (kept when the speed is 0: rockets)
+
+  // The horizontal unit vector of the launch azimuth ("downrange"; +x for a vertical launch).
+  Vec3 downrange() const {
+    const double h = std::hypot(direction.x(), direction.z());
+    return h > 0.0 ? Vec3(direction.x() / h, 0.0, direction.z() / h) : Vec3::UnitX();
+  }
+};
+
+// The shooter's line of sight (range tables, zeroing): it starts `height`
+// above the bore at the muzzle, measured perpendicular to it in the vertical
+// plane of the launch azimuth, and rises at `look_angle` above the horizontal
+// (uphill > 0) along that azimuth.
+struct SightDef {
+  double height = 0.0;      // m, >= 0
+  double look_angle = 0.0;  // rad, -90..90 deg
 };
 
 struct TargetDef {
@@ -51,15 +75,25 @@ struct WindLayer {
   Vec3 direction = Vec3::UnitX();  // unit vector of angle/azimuth (kept when the speed is 0: rockets)
 };
 
+// A wind that applies by downrange distance (the x coordinate), as shooters give it.
+struct WindSegment {
+  double until = 0.0;            // m, x coordinate where the segment ends; it starts where the previous one ends
+  Vec3 velocity = Vec3::Zero();  // m/s
+};
+
+// At most one of layers and segments is set (the scenario checks it).
 struct WindDef {
-  Vec3 velocity = Vec3::Zero();      // m/s, used below the first layer or when there are no layers
+  Vec3 velocity = Vec3::Zero();      // m/s, below the first layer, beyond the last segment, or everywhere
   std::vector<WindLayer> layers;     // sorted by altitude
-  Vec3 at(double altitude) const;
+  std::vector<WindSegment> segments; // sorted by `until`; segment i applies for until[i-1] <= x < until[i]
+  bool varies() const { return !layers.empty() || !segments.empty(); }
+  Vec3 at(const Vec3& position) const;  // the wind at a point: the one lookup
 };
 
 struct Problem {
   BodyDef body;
   LaunchDef launch;
+  SightDef sight;
   TargetDef target;
   double gravity = 9.8;  // m/s^2, > 0, acting along -y
   AtmosphereDef atmosphere;
@@ -70,9 +104,12 @@ struct Problem {
   std::optional<RocketDef> rocket;        // thrust and burning propellant; body.mass is the launch mass
   std::optional<MassRateDef> mass_rate;   // mass gathered/shed at zero absolute velocity
   std::vector<RecoveryDevice> recovery;   // parachutes, deployed on events
+  std::optional<EarthDef> earth;          // the Earth's rotation (Coriolis) when set
+  std::optional<TwistDef> twist;          // rifling twist: stability factor and spin drift (drag on)
 
   bool has_air_forces() const { return drag.has_value() || spin.has_value() || !recovery.empty(); }
   bool has_mass_change() const { return rocket.has_value() || mass_rate.has_value(); }
+  bool has_coriolis() const { return earth.has_value() && earth->rotation != 0.0; }
 };
 
 }  // namespace traj

@@ -80,6 +80,8 @@ struct Summary {
   std::optional<std::string_view> cd_model; // the spin model whose C_D fit replaces drag.cd ("nathan", "ferguson"), when one does
   std::optional<RocketSummary> rocket;      // when a rocket is on
   std::vector<FlightEvent> events;          // in time order (numeric solver; the closed form: apogee, impact)
+  std::optional<double> stability_factor;   // Miller's Sg at the muzzle (body.twist and drag on)
+  std::optional<double> spin_drift;         // m along z at the impact, Litz's estimate (body.twist and drag on, status impact)
 };
 
 double impact_angle_deg(const Vec3& v);  // below the horizontal, positive when descending

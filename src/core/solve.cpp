@@ -6,6 +6,7 @@
 #include "force_model.hpp"
 #include "methods.hpp"
 #include "tracker.hpp"
+#include "traj/spin_drift.hpp"
 #include "traj/terminal.hpp"
 #include "traj/vacuum.hpp"
 
@@ -35,22 +36,35 @@ void flag_overflow(Summary& s) {
   };
   const bool finite = std::isfinite(s.time_of_flight.value_or(0.0)) && std::isfinite(s.range.value_or(0.0)) &&
                       finite_point(s.apex) && finite_point(s.impact) && finite_point(std::optional(s.final_state)) &&
-                      std::isfinite(s.max_speed) && std::isfinite(s.max_acceleration);
+                      std::isfinite(s.max_speed) && std::isfinite(s.max_acceleration) &&
+                      std::isfinite(s.stability_factor.value_or(0.0)) && std::isfinite(s.spin_drift.value_or(0.0));
   if (finite) return;
   s.status = Status::non_finite;  // no impact to report: only status impact has one
   s.impact.reset();
   s.time_of_flight.reset();
   s.range.reset();
+  s.spin_drift.reset();
 }
 
 }  // namespace
 
-bool closed_form_applies(const Problem& p) { return !p.has_air_forces() && !p.has_mass_change(); }
+bool closed_form_applies(const Problem& p) { return closed_form_blocker(p).empty(); }
 
-Summary integrate(const Problem& p, double interval, const SampleSink& sink) {
+std::string_view closed_form_blocker(const Problem& p) {
+  if (p.drag) return "drag is on";
+  if (p.spin) return "spin is on";
+  if (p.rocket) return "a rocket is on";
+  if (p.mass_rate) return "mass_rate is on";
+  if (p.has_coriolis()) return "the Earth's rotation is on";
+  if (!p.recovery.empty()) return "recovery devices are on";
+  return {};
+}
+
+Summary integrate(const Problem& p, double interval, const SampleSink& sink, const DownrangeGrid& grid,
+                  const DownrangeSink& rows) {
   System sys(p);  // the tracker switches recovery devices on
   const StateVec x0 = make_state(p.launch.position, p.launch.velocity, p.body.mass);
-  Tracker tr(p, sys, interval, sink, x0);
+  Tracker tr(p, sys, interval, sink, x0, grid, rows);
   const DriveCounts n = drive_method(p, sys, tr);
   Summary s = tr.summary();
   s.steps = n.steps;
@@ -60,12 +74,15 @@ Summary integrate(const Problem& p, double interval, const SampleSink& sink) {
     s.launch_spin_factor = launch_spin_factor(p);
     if (magnus_owns_drag(p)) s.cd_model = lift_model_name(p.spin->model);
   }
+  s.stability_factor = stability_factor(p);
+  if (s.impact) s.spin_drift = spin_drift_at(p, s.impact->t);  // at the impact, when there is one
   return s;
 }
 
-Summary solve(const Problem& p, const SolveOptions& opt, const SampleSink& sink) {
-  Summary s = closed_form_applies(p) && !opt.force_numeric ? VacuumFlight(p).run(opt.interval, sink)
-                                                            : integrate(p, opt.interval, sink);
+Summary solve(const Problem& p, const SolveOptions& opt, const SampleSink& sink, const DownrangeGrid& grid,
+              const DownrangeSink& rows) {
+  Summary s = closed_form_applies(p) && !opt.force_numeric ? VacuumFlight(p).run(opt.interval, sink, grid, rows)
+                                                            : integrate(p, opt.interval, sink, grid, rows);
   flag_overflow(s);
   if (s.solver == "analytic") {  // the closed form's events: its apex and impact
     if (s.apex) s.events.push_back({"apogee", s.apex});

@@ -39,7 +39,8 @@ double descending_root(double vy0, double g, double drop, double disc) {
 }  // namespace
 
 VacuumFlight::VacuumFlight(const Problem& p)
-    : r0_(p.launch.position), v0_(p.launch.velocity), g_(p.gravity), m_(p.body.mass), end_y_(p.target.height) {
+    : r0_(p.launch.position), v0_(p.launch.velocity), down_(p.launch.downrange()), g_(p.gravity), m_(p.body.mass),
+      end_y_(p.target.height) {
   const double vy0 = v0_.y();
   t_apex_ = vy0 > 0.0 ? vy0 / g_ : 0.0;
   const double drop = r0_.y() - p.target.height;  // how far the target lies below launch
@@ -76,30 +77,52 @@ double VacuumFlight::range() const {
   return std::hypot(d.x(), d.z());
 }
 
-Summary VacuumFlight::run(double interval, const SampleSink& sink) const {
-  StateVec end = state(T_);
-  end[1] = end_y_;  // on the plane (or the ground) by definition, without rounding residue
+Summary VacuumFlight::run(double interval, const SampleSink& sink, const DownrangeGrid& grid,
+                          const DownrangeSink& rows) const {
+  // Downrange rows: the horizontal motion is uniform, so row k is at t = d_k / (v0 . downrange).
+  double t_end = T_;
+  bool ended_downrange = false;
+  const double along = v0_.dot(down_);
+  if (rows && grid.every > 0.0 && along > 0.0) {
+    const SampleGrid distances(grid.every);
+    for (long k = 1;; ++k) {
+      const double d = distances.time(k);
+      if (!(d <= grid.to)) break;
+      const double t = d / along;
+      if (!(t <= T_)) break;
+      StateVec x = state(t);
+      x.segment<3>(0) += (d - (position(t) - r0_).dot(down_)) * down_;  // exactly d downrange
+      rows(d, Sample{t, x, {}});
+      if (!(distances.time(k + 1) <= grid.to) && std::isfinite(grid.to)) {
+        t_end = t;
+        ended_downrange = t < T_;
+        break;
+      }
+    }
+  }
+  StateVec end = state(t_end);
+  if (!ended_downrange) end[1] = end_y_;  // on the plane (or the ground) by definition, without rounding residue
   if (sink) {
-    const long n = interval > 0.0 ? static_cast<long>(std::floor(T_ / interval)) : 0;
-    const SampleGrid grid(interval);
+    const long n = interval > 0.0 ? static_cast<long>(std::floor(t_end / interval)) : 0;
+    const SampleGrid times(interval);
     for (long i = 0; i <= n; ++i) {
-      const double t = grid.time(i);
-      if (i > 0 && t >= T_) break;
+      const double t = times.time(i);
+      if (i > 0 && t >= t_end) break;
       sink(Sample{t, state(t), {}, {}});
     }
-    if (T_ > 0.0) sink(Sample{T_, end, {}, reaches_ ? "impact" : "ground"});
+    if (t_end > 0.0) sink(Sample{t_end, end, {}, ended_downrange ? "" : reaches_ ? "impact" : "ground"});
   }
   Summary s;
-  s.status = reaches_ ? Status::impact : Status::ground;
+  s.status = ended_downrange ? Status::downrange : reaches_ ? Status::impact : Status::ground;
   s.solver = "analytic";
-  if (has_apex()) s.apex = EventPoint{t_apex_, state(t_apex_)};
-  s.final_state = {T_, end};
-  if (reaches_) {
+  if (has_apex() && t_apex_ <= t_end) s.apex = EventPoint{t_apex_, state(t_apex_)};
+  s.final_state = {t_end, end};
+  if (s.status == Status::impact) {
     s.time_of_flight = T_;
     s.range = range();
     s.impact = s.final_state;
   }
-  s.max_speed = std::max(v0_.norm(), speed(T_));  // speed is convex in t: largest at an end
+  s.max_speed = std::max(v0_.norm(), speed(t_end));  // speed is convex in t: largest at an end
   return s;
 }
 

@@ -19,13 +19,6 @@ constexpr double kUlps = 1e-12;        // relative: the same value by another un
 constexpr double kTerminalTol = 1e-9;  // relative: terminal velocity from converted inputs
 
 // The number after "key": in a JSON line (NaN when absent).
-double field(const std::string& text, const std::string& key, std::size_t from = 0) {
-  const std::string k = "\"" + key + "\":";
-  const std::size_t p = text.find(k, from);
-  if (p == std::string::npos) return std::nan("");
-  return std::strtod(text.c_str() + p + k.size(), nullptr);
-}
-
 struct Usage {
   const char* name;
   std::vector<std::string> args;
@@ -49,9 +42,9 @@ const std::string kSpeed = "launch.speed=50";
 const Usage kUsage[] = {
     {"UnknownSubcommand", {"summry", "x.json"}, "traj: unknown subcommand \"summry\"; did you mean \"summary\"?"},
     {"UnknownSubcommandNothingClose", {"frobnicate"},
-     "traj: unknown subcommand \"frobnicate\" (subcommands: run, summary, terminal, plot, sweep, aim, montecarlo, help)"},
+     "traj: unknown subcommand \"frobnicate\" (subcommands: run, summary, terminal, plot, sweep, aim, montecarlo, table, help)"},
     {"NoSubcommand", {},
-     "traj: give a subcommand: run, summary, terminal, plot, sweep, aim, montecarlo, help (traj help SUBCOMMAND lists its "
+     "traj: give a subcommand: run, summary, terminal, plot, sweep, aim, montecarlo, table, help (traj help SUBCOMMAND lists its "
      "options)"},
     {"UnknownOption", {"run", "--formt", "csv"}, "traj run: unknown option \"--formt\"; did you mean \"--format\"?"},
     {"UnknownOptionWithValue", {"sweep", "--formt=csv"}, "traj sweep: unknown option \"--formt\"; did you mean \"--format\"?"},
@@ -86,7 +79,7 @@ const Usage kUsage[] = {
      "traj terminal: --diameter and --area: give one, not both"},
     {"Required", {"sweep", "--set", kSpeed}, "traj sweep: --vary is required (KEY=SPEC)"},
     {"HelpUnknown", {"help", "nosuch"},
-     "traj help: unknown subcommand \"nosuch\" (subcommands: run, summary, terminal, plot, sweep, aim, montecarlo, help)"},
+     "traj help: unknown subcommand \"nosuch\" (subcommands: run, summary, terminal, plot, sweep, aim, montecarlo, table, help)"},
     {"HelpClose", {"help", "summry"}, "traj help: unknown subcommand \"summry\"; did you mean \"summary\"?"},
     // Values with units of the wrong dimension, or mixed with bare numbers, name the option.
     {"VaryWrongUnit", {"sweep", "--set", kSpeed, "--vary", "launch.speed=50 kg,60 kg"},
