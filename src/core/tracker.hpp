@@ -334,7 +334,7 @@ class Tracker {
       }
       StateVec x = t == t_end ? xe : dense().at(t);
       x.segment<3>(0) += (d - along(x)) * down_;  // exactly d downrange, without interpolation residue
-      rows_(d, Sample{t, x, sys_.diagnostics(t, x)});
+      rows_(d, Sample{t, x, sys_.diagnostics(t, x), {}});
       ++range_next_;
       ta = t;
       pa = d;

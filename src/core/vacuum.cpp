@@ -92,7 +92,7 @@ Summary VacuumFlight::run(double interval, const SampleSink& sink, const Downran
       if (!(t <= T_)) break;
       StateVec x = state(t);
       x.segment<3>(0) += (d - (position(t) - r0_).dot(down_)) * down_;  // exactly d downrange
-      rows(d, Sample{t, x, {}});
+      rows(d, Sample{t, x, {}, {}});
       if (!(distances.time(k + 1) <= grid.to) && std::isfinite(grid.to)) {
         t_end = t;
         ended_downrange = t < T_;

@@ -45,13 +45,18 @@ TEST(RocketCliTest, CsvHasMassAndThrustColumns) {
   ASSERT_EQ(r.rc, 0) << r.err;
   const auto ls = lines(r.out);
   ASSERT_GT(ls.size(), 3u);
-  EXPECT_EQ(ls[0], "t,x,y,z,vx,vy,vz,speed,mass,thrust");
-  EXPECT_EQ(ls[1], "0,0,0,0,0,0,0,0,100,4000");
+  EXPECT_EQ(ls[0], "t,x,y,z,vx,vy,vz,speed,mass,thrust,event");
+  EXPECT_EQ(ls[1], "0,0,0,0,0,0,0,0,100,4000,liftoff");
+  // The rail exit gets its own row between the grid's samples.
+  ASSERT_EQ(split_csv(ls[2]).size(), 11u) << ls[2];
+  EXPECT_EQ(split_csv(ls[2]).back(), "rail_exit") << ls[2];
   // t = 0.5 s: 1 kg burned (mass from dense output, good to the integrator tolerance).
   constexpr double kMassTol = 1e-9;  // kg
-  ASSERT_EQ(split_csv(ls[2]).size(), 10u) << ls[2];
-  EXPECT_NEAR(csv_value(ls[0], ls[2], "mass"), 99.0, kMassTol) << ls[2];
-  EXPECT_NEAR(csv_value(ls[0], ls[2], "thrust"), 4000.0, 0.0) << ls[2];
+  const auto half = std::find_if(ls.begin(), ls.end(), [](const std::string& l) { return l.rfind("0.5,", 0) == 0; });
+  ASSERT_NE(half, ls.end());
+  EXPECT_NEAR(csv_value(ls[0], *half, "mass"), 99.0, kMassTol) << *half;
+  EXPECT_NEAR(csv_value(ls[0], *half, "thrust"), 4000.0, 0.0) << *half;
+  EXPECT_EQ(split_csv(*half).back(), "") << *half;
 }
 
 TEST(RocketCliTest, ModelRocketOnDemoMotor) {
