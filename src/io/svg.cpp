@@ -196,6 +196,14 @@ PlotFrame plot_frame(const PlotOptions& o) {
                    opt.height - kMarginTop - kMarginBottom};
 }
 
+namespace {
+// A diamond marker's path around (u, v), px.
+std::string diamond(double u, double v) {
+  const double r = kMarker + 1.0;
+  return fmt::format("M{},{}L{},{}L{},{}L{},{}Z", px(u), px(v - r), px(u + r), px(v), px(u), px(v + r), px(u - r), px(v));
+}
+}  // namespace
+
 std::string write_svg(const std::vector<PlotSeries>& series, const PlotOptions& o) {
   const PlotOptions opt = sized(o);
   const PlotFrame f = plot_frame(opt);
@@ -209,11 +217,12 @@ std::string write_svg(const std::vector<PlotSeries>& series, const PlotOptions& 
     ymin = std::min(ymin, p.y);
     ymax = std::max(ymax, p.y);
   };
-  bool any_apex = false, any_impact = false;
+  bool any_apex = false, any_impact = false, any_event = false;
   for (const PlotSeries& s : series) {
     for (const PlotPoint& p : s.points) extend(p);
     if (s.apex) extend(*s.apex), any_apex = true;
     if (s.impact) extend(*s.impact), any_impact = true;
+    for (const PlotEvent& e : s.events) extend(e.at), any_event = any_event || drawable(e.at);
   }
   if (xmin > xmax) xmin = 0.0, xmax = 1.0, ymin = 0.0, ymax = 1.0;  // nothing to draw
 
@@ -314,6 +323,30 @@ std::string write_svg(const std::vector<PlotSeries>& series, const PlotOptions& 
       put(out, "<circle class=\"impact\" cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"{}\"/>\n", px(sx(s.impact->x)),
           px(sy(s.impact->y)), kMarker, colour);
     }
+    // Events within a marker's width of each other (ejection and deploy:main at one
+    // instant, liftoff and rail_exit) share one marker and one label.
+    for (std::size_t k = 0; k < s.events.size();) {
+      if (!drawable(s.events[k].at)) {
+        ++k;
+        continue;
+      }
+      const double u = sx(s.events[k].at.x), v = sy(s.events[k].at.y);
+      std::string label = s.events[k].name;
+      for (++k; k < s.events.size() && drawable(s.events[k].at) &&
+                std::hypot(sx(s.events[k].at.x) - u, sy(s.events[k].at.y) - v) < 2.0 * kMarker;
+           ++k) {
+        label += ", " + s.events[k].name;
+      }
+      put(out, "<path class=\"event\" d=\"{}\" fill=\"#ffffff\" stroke=\"{}\" stroke-width=\"1.5\"/>\n",
+          diamond(u, v), colour);
+      // The label right of the marker, or left of it near the frame's right edge.
+      const bool left =
+          u + kMarker + 4.0 + kCharWidth * static_cast<double>(char_count(label)) > f.left + f.width;
+      put(out, "<text class=\"event-label\" x=\"{}\" y=\"{}\" font-size=\"10\"{}>",
+          px(left ? u - kMarker - 3.0 : u + kMarker + 3.0), px(v - kMarker - 1.0), left ? " text-anchor=\"end\"" : "");
+      xml(out, label);
+      out += "</text>\n";
+    }
     out += "</g>\n";
   }
 
@@ -329,7 +362,7 @@ std::string write_svg(const std::vector<PlotSeries>& series, const PlotOptions& 
     names.push_back(fmt::format("and {} more", series.size() - shown));
     widest = std::max(widest, names.back().size());
   }
-  const std::size_t rows = names.size() + (any_apex ? 1 : 0) + (any_impact ? 1 : 0);
+  const std::size_t rows = names.size() + (any_apex ? 1 : 0) + (any_impact ? 1 : 0) + (any_event ? 1 : 0);
   if (rows > 0) {
     const double w = 8.0 + 24.0 + 6.0 + kCharWidth * static_cast<double>(widest) + 8.0;
     const double h = 6.0 + kLegendRow * static_cast<double>(rows) + 4.0;
@@ -351,6 +384,7 @@ std::string write_svg(const std::vector<PlotSeries>& series, const PlotOptions& 
         for (const PlotPoint& p : s.points) count(p);
         if (s.apex) count(*s.apex);
         if (s.impact) count(*s.impact);
+        for (const PlotEvent& e : s.events) count(e.at);
       }
       if (hidden < best_hidden) best = c, best_hidden = hidden;
     }
@@ -382,6 +416,11 @@ std::string write_svg(const std::vector<PlotSeries>& series, const PlotOptions& 
     if (any_impact) {
       put(out, "<circle cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"#333333\"/>\n", px(lx + 20.0), px(y), kMarker);
       put(out, "<text class=\"legend-label\" x=\"{}\" y=\"{}\">impact</text>\n", px(lx + 38.0), px(y + 4.0));
+      y += kLegendRow;
+    }
+    if (any_event) {
+      put(out, "<path d=\"{}\" fill=\"#ffffff\" stroke=\"#333333\" stroke-width=\"1.5\"/>\n", diamond(lx + 20.0, y));
+      put(out, "<text class=\"legend-label\" x=\"{}\" y=\"{}\">event</text>\n", px(lx + 38.0), px(y + 4.0));
     }
     out += "</g>\n";
   }
@@ -401,6 +440,12 @@ PlotSeries trajectory_series(const Scenario& s, const Summary& sum, const std::v
   };
   const bool state_only = xc.from_state && yc.from_state;
   if (state_only && sum.apex) out.apex = at(*sum.apex);
+  if (state_only) {
+    for (const FlightEvent& e : sum.events) {
+      if (!e.point || e.name == "apogee" || e.name == "impact" || e.name == "ground") continue;  // own markers
+      out.events.push_back({e.name, at(*e.point)});
+    }
+  }
   // The landing marker: on the target plane (impact), or on the ground below a higher plane.
   if (sum.status == Status::impact || sum.status == Status::ground) {
     // The solver's last row is the exact final state, with every column.
@@ -424,9 +469,9 @@ std::vector<PlotSeries> csv_series(const CsvTable& t, std::string_view x, std::s
     }
     return c;
   };
-  const std::size_t xc = need(x), yc = need(y), sc = t.column("scenario");
+  const std::size_t xc = need(x), yc = need(y), sc = t.column("scenario"), ec = t.column("event");
   std::vector<PlotSeries> out;
-  if (sc == t.header.size()) out.push_back(PlotSeries{std::string(fallback_name), {}, std::nullopt, std::nullopt});
+  if (sc == t.header.size()) out.push_back(PlotSeries{std::string(fallback_name), {}, std::nullopt, std::nullopt, {}});
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     PlotSeries* s = nullptr;
     if (sc == t.header.size()) {
@@ -434,9 +479,20 @@ std::vector<PlotSeries> csv_series(const CsvTable& t, std::string_view x, std::s
     } else {
       const std::string& name = t.rows[r][sc];
       const auto it = std::find_if(out.begin(), out.end(), [&](const PlotSeries& p) { return p.name == name; });
-      s = it != out.end() ? &*it : &out.emplace_back(PlotSeries{name, {}, std::nullopt, std::nullopt});
+      s = it != out.end() ? &*it : &out.emplace_back(PlotSeries{name, {}, std::nullopt, std::nullopt, {}});
     }
     s->points.push_back({csv_number(t, r, xc), csv_number(t, r, yc)});
+    // traj run's event column: the rows at events, marked as plot draws a solved flight's.
+    if (ec != t.header.size()) {
+      const std::string& name = t.rows[r][ec];
+      if (name == "apogee") {
+        s->apex = s->points.back();
+      } else if (name == "impact" || name == "ground") {
+        s->impact = s->points.back();
+      } else if (!name.empty()) {
+        s->events.push_back({name, s->points.back()});
+      }
+    }
   }
   return out;
 }

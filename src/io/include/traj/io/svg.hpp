@@ -22,12 +22,20 @@ struct PlotPoint {
   double y = 0.0;
 };
 
+// A flight event other than the apex and the landing (burnout, ejection,
+// deploy:main, ...): a diamond labelled with its name.
+struct PlotEvent {
+  std::string name;
+  PlotPoint at;
+};
+
 // One curve and its legend entry.
 struct PlotSeries {
   std::string name;
   std::vector<PlotPoint> points;    // in order; a non-finite point breaks the line
   std::optional<PlotPoint> apex;    // open circle
   std::optional<PlotPoint> impact;  // filled circle
+  std::vector<PlotEvent> events;    // diamonds with labels
 };
 
 struct PlotOptions {
