@@ -4,7 +4,7 @@
 # Usage: python3 bench/methods.py build/traj   (from the source root)
 import json, subprocess, glob, sys
 traj = sys.argv[1]
-cfgs = [("dopri5", 1e-10), ("dop853", 1e-9), ("dop853", 1e-10), ("dop853", 1e-11)]
+cfgs = [("dopri5", 1e-10), ("dopri5", 1e-11), ("dop853", 1e-9), ("dop853", 1e-10), ("dop853", 1e-11)]
 ref_cfg = ("dop853", 1e-13)
 def run(path, m, tol):
     out = subprocess.run([traj, "summary", path, "--solver", "numeric", "--set", f"solver.method={m}",

@@ -59,9 +59,9 @@ struct TargetDef {
 enum class Method { dopri5, dop853, rk4, euler };
 
 struct SolverDef {
-  Method method = Method::dopri5;
-  double rtol = 1e-10;       // relative tolerance (dopri5, dop853)
-  double atol = 1e-10;       // absolute tolerance, SI units of each component (dopri5, dop853)
+  Method method = Method::dop853;  // README "Solver": the fastest that holds range to 1e-9 relative (bench/methods.py)
+  double rtol = 1e-11;       // relative tolerance (dopri5, dop853)
+  double atol = 1e-11;       // absolute tolerance, SI units of each component (dopri5, dop853)
   double dt = 1e-3;          // s, fixed step (rk4, euler)
   double max_time = 60.0;    // s, the run ends with Status::max_time here (scenarios: traj::default_max_time)
   long max_steps = 10'000'000;  // scenarios: traj::default_max_steps

@@ -44,6 +44,7 @@ void flag_overflow(Summary& s) {
   s.time_of_flight.reset();
   s.range.reset();
   s.spin_drift.reset();
+  std::erase_if(s.events, [](const FlightEvent& e) { return e.name == "impact"; });  // no impact either
 }
 
 }  // namespace

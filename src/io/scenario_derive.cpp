@@ -407,7 +407,7 @@ void derive_solver(const Checker& c, const SolverValues& v, Problem& p, bool& fo
     else if (m == "rk4") s.method = Method::rk4;
     else if (m == "euler") s.method = Method::euler;
     else c.fail("solver.method", fmt::format("expected \"dopri5\", \"dop853\", \"rk4\" or \"euler\", got \"{}\"", m));
-    if (s.method != Method::dopri5) force_numeric = true;
+    if (s.method != SolverDef{}.method) force_numeric = true;  // another method than the default: no closed form
   }
   s.rtol = v.rtol.value_or(s.rtol);
   c.positive("solver.rtol", s.rtol, Dim::none);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -18,9 +19,14 @@ namespace {
 TEST(RocketCliTest, ConstantBurnSummaryHasBurnout) {
   const RunResult r = run_traj({"summary", source_path("scenarios/rocket_constant_burn.json")});
   ASSERT_EQ(r.rc, 0) << r.err;
-  // v_b = 2000 ln(100/60) - 9.8 * 20 = 825.65124753198 m/s; h_b = 7390.46257407 m.
-  EXPECT_NE(r.out.find("\"burnout\":{\"time\":20,\"speed\":825.6512475"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("\"altitude\":7390.4625740"), std::string::npos) << r.out;
+  // v_b = u ln(m0/m_b) - g t_b, h_b = u t_b - (u m_b / m') ln(m0/m_b) - g t_b^2 / 2 (vertical, no drag).
+  const double u = 2000.0, m0 = 100.0, rate = 2.0, tb = 20.0, g = 9.8, mb = m0 - rate * tb;
+  constexpr double kDefaultRel = 1e-9;  // README "Solver": the default's documented accuracy
+  const std::size_t b = r.out.find("\"burnout\":");
+  EXPECT_EQ(field(r.out, "time", b), tb) << r.out;
+  const double vb = u * std::log(m0 / mb) - g * tb, hb = u * tb - u * mb / rate * std::log(m0 / mb) - g * tb * tb / 2.0;
+  EXPECT_NEAR(field(r.out, "speed", b), vb, vb * kDefaultRel) << r.out;
+  EXPECT_NEAR(field(r.out, "altitude", b), hb, hb * kDefaultRel) << r.out;
   EXPECT_NE(r.out.find("\"total_impulse\":80000"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"solver\":\"numeric\""), std::string::npos);
 }

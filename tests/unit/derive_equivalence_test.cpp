@@ -89,7 +89,9 @@ Outcome fly(const std::function<Scenario()>& make) {
   return o;
 }
 
-bool close(double a, double b) { return a == b || std::fabs(a - b) <= kRelTol * std::max(std::fabs(a), std::fabs(b)); }
+bool close(double a, double b) {
+  return a == b || (std::isnan(a) && std::isnan(b)) || std::fabs(a - b) <= kRelTol * std::max(std::fabs(a), std::fabs(b));
+}
 
 ::testing::AssertionResult same(const Outcome& a, const Outcome& b) {
   if (a.error != b.error) return ::testing::AssertionFailure() << "vary: \"" << a.error << "\" set: \"" << b.error << "\"";

@@ -78,8 +78,8 @@ TEST(XmlEscapeTest, SpecialCharactersAndBadBytes) {
 }
 
 TEST(WriteSvgTest, OnePathPerSeriesAndEverythingInsideTheFrame) {
-  PlotSeries a{"a & b", {{0, 0}, {50, 30}, {100, 0}}, PlotPoint{50, 30}, PlotPoint{100, 0}};
-  PlotSeries b{"<c>", {{0, 0}, {20, 10}, {40, 0}}, std::nullopt, PlotPoint{40, 0}};
+  PlotSeries a{"a & b", {{0, 0}, {50, 30}, {100, 0}}, PlotPoint{50, 30}, PlotPoint{100, 0}, {}};
+  PlotSeries b{"<c>", {{0, 0}, {20, 10}, {40, 0}}, std::nullopt, PlotPoint{40, 0}, {}};
   PlotOptions opt;
   opt.x_label = "x (m)";
   opt.y_label = "y (m)";
@@ -112,7 +112,7 @@ TEST(WriteSvgTest, OnePathPerSeriesAndEverythingInsideTheFrame) {
 TEST(WriteSvgTest, NonFinitePointsBreakTheLineAndNeverPrint) {
   const double nan = std::nan("");
   PlotSeries s{"s", {{0, 0}, {1, 1}, {nan, 2}, {3, HUGE_VAL}, {1e200, -1e300}, {4, 4}, {5, 5}}, PlotPoint{nan, 1},
-               PlotPoint{1e200, 0}};
+               PlotPoint{1e200, 0}, {}};
   const std::string svg = write_svg({s}, PlotOptions{});
   EXPECT_EQ(svg.find("class=\"apex\""), std::string::npos);
   EXPECT_EQ(svg.find("class=\"impact\""), std::string::npos);
@@ -126,7 +126,7 @@ TEST(WriteSvgTest, NonFinitePointsBreakTheLineAndNeverPrint) {
 
 TEST(WriteSvgTest, EqualScaleKeepsShapes) {
   // (0,0) -> (100,0) -> (100,10): 100 units across, 10 up.
-  PlotSeries s{"s", {{0, 0}, {100, 0}, {100, 10}}, std::nullopt, std::nullopt};
+  PlotSeries s{"s", {{0, 0}, {100, 0}, {100, 10}}, std::nullopt, std::nullopt, {}};
   PlotOptions opt;
   opt.equal_scale = true;
   const auto pts = path_points(write_svg({s}, opt));
@@ -144,7 +144,7 @@ TEST(WriteSvgTest, ColoursDifferAndCycle) {
 
 TEST(WriteSvgTest, LongLegendIsCut) {
   std::vector<PlotSeries> many;
-  for (int i = 0; i < 15; ++i) many.push_back({fmt::format("s{}", i), {{0, 0}, {1, double(i)}}, {}, {}});
+  for (int i = 0; i < 15; ++i) many.push_back({fmt::format("s{}", i), {{0, 0}, {1, double(i)}}, {}, {}, {}});
   many[0].name = std::string(60, 'n');
   const std::string svg = write_svg(many, PlotOptions{});
   EXPECT_EQ(count(svg, "class=\"trajectory\""), 15u);
