@@ -2,10 +2,12 @@
 // Range tables: the flight at each multiple of a distance downrange (located
 // on the dense output inside the step, never the nearest step), measured
 // against the shooter's line of sight (Problem::sight): drop and windage,
-// their angles seen from the sight, energy, Mach number, flight-path angle.
+// their angles seen from the sight, energy, Mach number, flight-path angle,
+// and Litz's spin drift when the problem has a twist.
 // SI throughout; the io layer converts (MOA, mil, inches).
 #include <functional>
 #include <limits>
+#include <optional>
 
 #include "traj/problem.hpp"
 #include "traj/result.hpp"
@@ -35,6 +37,9 @@ struct RangeRow {
   double windage_angle = 0.0;  // rad, likewise
   double energy = 0.0;         // J, m v^2 / 2
   double path_angle = 0.0;     // rad, flight-path angle above the horizontal (negative descending)
+  // m, Litz's estimate at t (traj::spin_drift_at: + right for a right-hand twist), when the
+  // problem has a twist and drag; else none. Not part of windage: the point-mass flight does not drift.
+  std::optional<double> spin_drift;
 };
 
 struct RangeTableOptions {

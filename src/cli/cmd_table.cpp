@@ -73,7 +73,7 @@ int run(const TableOptions& o) {
 
   std::string out;
   if (o.format == "csv") {
-    out = io::range_table_csv_header();
+    out = io::range_table_csv_header(s);
     for (const RangeRow& r : rows) io::append_range_table_csv_row(out, s, every, r);
   } else {
     io::append_range_table_json(out, s, every, sum, rows);

@@ -4,6 +4,7 @@
 
 #include "force_model.hpp"
 #include "traj/solve.hpp"
+#include "traj/spin_drift.hpp"
 
 namespace traj {
 
@@ -42,6 +43,7 @@ Summary range_table(const Problem& p, const RangeTableOptions& o, const RangeRow
     r.windage_angle = std::atan2(r.windage, range);
     r.energy = 0.5 * mass(s.x) * v.squaredNorm();
     r.path_angle = std::atan2(v.y(), std::hypot(v.x(), v.z()));
+    r.spin_drift = spin_drift_at(p, s.t);  // the summary's function, at the row's time
     if (sink) sink(r);
   };
   return solve(p, so, nullptr, DownrangeGrid{o.every, o.to}, rows);

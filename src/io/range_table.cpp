@@ -1,12 +1,14 @@
 #include "traj/io/range_table.hpp"
 
 #include <array>
+#include <limits>
 #include <numbers>
 
 #include <fmt/format.h>
 
 #include "traj/io/error.hpp"
 #include "traj/io/writers.hpp"
+#include "traj/spin_drift.hpp"
 
 namespace traj::io {
 
@@ -63,6 +65,20 @@ const std::array kColumns{
                 }},
 };
 
+// Litz's spin drift at the row's time, in the unit of windage (not included in it): only with a
+// twist (and drag), so a table without one keeps its columns.
+const TableColumn kSpinDrift{"spin_drift", [](UnitSystem u, const TableDistance&) { return small_length(u); },
+                             [](const RangeRow& r, UnitSystem u, const TableDistance&) {
+                               return in_small(r.spin_drift.value_or(std::numeric_limits<double>::quiet_NaN()), u);
+                             }};
+
+// f(column) for each column of a scenario's table, in order.
+template <class F>
+void for_each_column(const Scenario& s, F&& f) {
+  for (const TableColumn& c : kColumns) f(c);
+  if (stability_factor(s.problem)) f(kSpinDrift);
+}
+
 }  // namespace
 
 TableDistance parse_table_distance(std::string_view text, const Scenario& s, std::string_view option) {
@@ -82,22 +98,22 @@ TableDistance parse_table_distance(std::string_view text, const Scenario& s, std
   return d;
 }
 
-std::string range_table_csv_header() {
+std::string range_table_csv_header(const Scenario& s) {
   std::string h;
-  for (const TableColumn& c : kColumns) {
+  for_each_column(s, [&](const TableColumn& c) {
     if (!h.empty()) h += ',';
     h += c.name;
-  }
+  });
   return h + '\n';
 }
 
 void append_range_table_csv_row(std::string& out, const Scenario& s, const TableDistance& x_unit, const RangeRow& r) {
   bool first = true;
-  for (const TableColumn& c : kColumns) {
+  for_each_column(s, [&](const TableColumn& c) {
     if (!first) out += ',';
     first = false;
     append_number(out, c.value(r, s.units, x_unit), "");
-  }
+  });
   out += '\n';
 }
 
@@ -106,11 +122,11 @@ void append_range_table_json(std::string& out, const Scenario& s, const TableDis
   JsonWriter j(out);
   j.begin_object().field("name", s.name).field("units", to_string(s.units)).field("status", to_string(sum.status));
   j.key("columns").begin_object();
-  for (const TableColumn& c : kColumns) j.field(c.name, c.unit(s.units, x_unit));
+  for_each_column(s, [&](const TableColumn& c) { j.field(c.name, c.unit(s.units, x_unit)); });
   j.end_object().key("table").begin_array();
   for (const RangeRow& r : rows) {
     j.begin_object();
-    for (const TableColumn& c : kColumns) j.field(c.name, c.value(r, s.units, x_unit));
+    for_each_column(s, [&](const TableColumn& c) { j.field(c.name, c.value(r, s.units, x_unit)); });
     j.end_object();
   }
   j.end_array().end_object();

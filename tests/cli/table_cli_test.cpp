@@ -1,7 +1,7 @@
 // traj table and zeroing through the CLI: rows at exact distances, the
 // line of sight (drop, windage, MOA, mil) against hand computation and the
 // vacuum closed form, launch.zero and aim --zero, English against SI, the
-// end of the table before --to, and option errors.
+// end of the table before --to, option errors, and the spin_drift column.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "run_traj.hpp"
+#include "traj/spin_drift.hpp"
 
 namespace traj::test {
 namespace {
@@ -283,6 +284,89 @@ TEST(TableCliTest, JsonHasTheColumnsUnits) {
   EXPECT_EQ(j.at("table")[1].at("x"), 200);
   // --precision 4: the 200-yd drop (4.2758... in) has four significant digits.
   EXPECT_EQ(j.at("table")[1].at("drop").dump(), "4.276");
+}
+
+const std::string kTwist = source_path("scenarios/rifle_308_spin_drift.json");
+
+TEST(TableCliTest, SpinDriftIsTheSummarysAtEachRowsTime) {
+  constexpr double kDriftRel = 1e-12;  // relative: one function (traj::spin_drift_at) at one time, printed exactly
+  const RunResult sum = run_traj({"summary", kTwist});
+  ASSERT_EQ(sum.rc, 0) << sum.err;
+  const auto js = nlohmann::json::parse(sum.out);
+  ASSERT_EQ(js.at("status"), "impact");
+  const double sg = js.at("stability_factor").get<double>();
+  const double drift_ft = js.at("spin_drift").get<double>();
+  // The row at the impact's downrange distance (bare: ft, this scenario's unit) is the impact.
+  const std::string x = fmt_angle(js.at("impact").at("x").get<double>());
+  const RunResult at = run_traj({"table", kTwist, "--every", x, "--to", x});
+  ASSERT_EQ(at.rc, 0) << at.err;
+  const auto ls = lines(at.out);
+  ASSERT_EQ(ls.size(), 2u) << at.out;
+  EXPECT_EQ(ls[0], "x,t,y,z,speed,mach,drop,drop_moa,drop_mil,windage,windage_moa,windage_mil,energy,angle_deg,"
+                   "spin_drift");  // appended: the columns before it keep their places
+  const Row impact = rows_of(at.out).at(0);
+  expect_rel(impact.at("t"), js.at("time_of_flight").get<double>(), kDriftRel, "t at the impact row");
+  expect_rel(impact.at("spin_drift") * kIn / kFt, drift_ft, kDriftRel, "spin_drift (in) at the impact row");
+  // Every 100 yd: Litz's formula at the row's time with the summary's Sg, 1.25 (Sg + 1.2) t^1.83 in.
+  const auto rows = table({kTwist, "--every", "100 yd", "--to", "1000 yd"});
+  ASSERT_EQ(rows.size(), 10u);
+  for (const Row& r : rows) {
+    expect_rel(r.at("spin_drift") * kIn, litz_spin_drift(sg, r.at("t")), kDriftRel, "spin_drift (Litz)");
+    expect_rel(r.at("spin_drift"), 1.25 * (sg + 1.2) * std::pow(r.at("t"), 1.83), kDriftRel, "spin_drift (in)");
+    // Not in windage: the flight does not drift, windage is the trajectory's z (the wind's push) alone.
+    expect_rel(r.at("windage"), r.at("z") * 12.0, kRel, "windage (in) without the drift");
+  }
+  EXPECT_NEAR(rows[9].at("spin_drift"), 10.24, 0.005);  // README: 10.2 in at 1000 yd
+  EXPECT_LT(rows[9].at("windage"), 0.0);                  // the wind from the right pushes left, the drift is right
+  // A left-hand twist drifts left, by as much.
+  const auto left = table({kTwist, "--every", "100 yd", "--to", "1000 yd", "--set", "body.twist_direction=left"});
+  ASSERT_EQ(left.size(), 10u);
+  for (std::size_t k = 0; k < rows.size(); ++k) EXPECT_EQ(left[k].at("spin_drift"), -rows[k].at("spin_drift"));
+  // JSON: the same numbers, the column's unit named.
+  const RunResult j = run_traj({"table", kTwist, "--every", "100 yd", "--to", "1000 yd", "--format", "json"});
+  ASSERT_EQ(j.rc, 0) << j.err;
+  const auto jt = nlohmann::json::parse(j.out);
+  EXPECT_EQ(jt.at("columns").at("spin_drift"), "in");
+  ASSERT_EQ(jt.at("table").size(), 10u);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_EQ(jt.at("table")[k].at("spin_drift").get<double>(), rows[k].at("spin_drift"));
+  }
+}
+
+TEST(TableCliTest, SpinDriftColumnOnlyWithTwistAndDrag) {
+  // No twist: the columns as before (HeaderAndRowsAtExactMultiples has the exact header), none in JSON.
+  const RunResult j = run_traj({"table", kRifle, "--every", "100 yd", "--to", "200 yd", "--format", "json"});
+  ASSERT_EQ(j.rc, 0) << j.err;
+  EXPECT_EQ(j.out.find("spin_drift"), std::string::npos) << j.out;
+  // A twist without drag has no drift (a warning says so): no column either.
+  const RunResult v = run_traj({"table", "-", "--every", "100", "--to", "300"},
+                               R"({"launch":{"speed":800,"angle":10},"body":{"mass":0.01,"diameter":0.0078,)"
+                               R"("length":0.03,"twist":"1:10 in"}})");
+  EXPECT_EQ(v.rc, 0) << v.err;
+  EXPECT_NE(v.err.find("body.twist: has no effect without drag"), std::string::npos) << v.err;
+  ASSERT_EQ(lines(v.out).size(), 4u) << v.out;
+  EXPECT_EQ(lines(v.out)[0].find("spin_drift"), std::string::npos) << v.out;
+  // SI: cm, as windage; the same drift as the same shot's inches in English (gravity and air written
+  // out: the systems' defaults differ).
+  const std::string body = R"("body":{"mass":"168 gr","diameter":"0.308 in","length":"1.215 in","twist":"1:12 in"},)"
+                           R"("drag":{"model":"G1","bc":0.462}})";
+  const auto en = table({"-", "--every", "100 m", "--to", "500 m"},
+                        R"({"units":"english","gravity":"9.80665 m/s^2","atmosphere":{"temperature":59,"pressure":29.92},)"
+                        R"("launch":{"speed":2650,"angle":0.5},)" + body);
+  const auto si = table({"-", "--every", "100 m", "--to", "500 m"},
+                        R"({"units":"si","gravity":9.80665,"atmosphere":{"temperature":15,"pressure":"29.92 inHg"},)"
+                        R"("launch":{"speed":"2650 ft/s","angle":0.5},)" + body);
+  ASSERT_EQ(en.size(), 5u);
+  ASSERT_EQ(si.size(), 5u);
+  constexpr double kAgree = 1e-9;  // relative: the same SI problem up to the rounding of unit conversions
+  for (std::size_t k = 0; k < en.size(); ++k) {
+    EXPECT_GT(en[k].at("spin_drift"), 0.0);
+    expect_rel(si[k].at("spin_drift"), en[k].at("spin_drift") * kIn * 100.0, kAgree, "spin_drift cm and in");
+  }
+  const RunResult sj = run_traj({"table", "-", "--every", "100 m", "--to", "100 m", "--format", "json"},
+                                R"({"units":"si","launch":{"speed":800,"angle":0.5},)" + body);
+  ASSERT_EQ(sj.rc, 0) << sj.err;
+  EXPECT_EQ(nlohmann::json::parse(sj.out).at("columns").at("spin_drift"), "cm");
 }
 
 TEST(TableCliTest, EndsBeforeToWithAWarning) {

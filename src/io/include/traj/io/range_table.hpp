@@ -23,9 +23,10 @@ struct TableDistance {
 // Throws InputError naming `option` for a malformed value, another dimension, or a value <= 0.
 TableDistance parse_table_distance(std::string_view text, const Scenario& s, std::string_view option);
 
-// The columns, in order: x,t,y,z,speed,mach,drop,drop_moa,drop_mil,windage,windage_moa,windage_mil,energy,angle_deg
-std::string range_table_csv_header();
-// x in `x_unit`; the other lengths as README "Range tables" says (y, z: m | ft; drop, windage: cm | in).
+// The columns, in order: x,t,y,z,speed,mach,drop,drop_moa,drop_mil,windage,windage_moa,windage_mil,energy,angle_deg,
+// then spin_drift when the scenario has a twist and drag (traj::stability_factor); none otherwise.
+std::string range_table_csv_header(const Scenario& s);
+// x in `x_unit`; the other lengths as README "Range tables" says (y, z: m | ft; drop, windage, spin_drift: cm | in).
 void append_range_table_csv_row(std::string& out, const Scenario& s, const TableDistance& x_unit, const RangeRow& r);
 // One line: {"name":...,"units":...,"status":...,"columns":{"x":"yd",...},"table":[{...},...]}
 void append_range_table_json(std::string& out, const Scenario& s, const TableDistance& x_unit, const Summary& sum,
