@@ -6,7 +6,9 @@ endif()
 file(GLOB TRAJ_BENCH_SOURCES CONFIGURE_DEPENDS *.cpp)
 if(TRAJ_BENCH_SOURCES)
   add_executable(traj_bench ${TRAJ_BENCH_SOURCES})
-  target_link_libraries(traj_bench PRIVATE traj::core benchmark::benchmark Boost::headers)
+  # traj::io for the G7 table and the motor file of the bullet and rocket cases
+  target_link_libraries(traj_bench PRIVATE traj::io benchmark::benchmark Boost::headers)
+  target_compile_definitions(traj_bench PRIVATE TRAJ_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   traj_warnings(traj_bench)
 endif()
 

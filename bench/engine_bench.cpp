@@ -1,17 +1,23 @@
-// Engine benchmark: one golf-ball trajectory to impact (bench/golf.hpp), traj's
-// driver with dopri5 and with dop853 against Boost.Odeint's dense-output
-// runge_kutta_dopri5 on the same problem (same forces, impact located on each
-// engine's own dense output). Every run reports its range error against a
-// 1e-14 reference. Run: ./build/bench/traj_bench
+// Engine benchmark: one trajectory to impact, traj's driver with dopri5 and
+// with dop853 against Boost.Odeint's dense-output runge_kutta_dopri5 on the
+// same problem (same forces, impact located on each engine's own dense
+// output): the golf ball (bench/golf.hpp, with and without spin), a G7 bullet
+// (bench/bullet.hpp) and a rocket on a thrust curve (bench/rocket.hpp). Every
+// run reports its range error against a 1e-14 reference (traj dop853).
+// Run: ./build/bench/traj_bench
 //
-// BM_*Golf/1e-9 is the same rtol = atol for all three engines; the
-// BM_TrajGolfDop853 runs at looser tolerances show the work it needs to reach
-// odeint's range error at 1e-9 (compare range_err_m).
+// BM_*Golf/9 is the same rtol = atol = 1e-9 for all three engines; the
+// BM_Traj*Dop853 runs at other tolerances show the work it needs to reach
+// odeint's range error at 1e-9 (compare range_err_m). The Odeint bullet and
+// rocket runs also report ref_gap_m, Odeint's own range at 1e-13 against the
+// reference: the two sides integrate the same ODE when it is far below range_err_m.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 
+#include "bullet.hpp"
 #include "golf.hpp"
+#include "rocket.hpp"
 
 namespace {
 
@@ -34,15 +40,17 @@ void report(benchmark::State& state, double r, double ref) {
 
 void traj_run(benchmark::State& state, const traj::Problem& p, double ref) {
   double r = 0;
-  long evals = 0;
+  long evals = 0, steps = 0;
   for (auto _ : state) {
     const traj::Summary s = traj::integrate(p, 0.0, nullptr);
     benchmark::DoNotOptimize(s);
     r = s.range.value();
     evals = s.rhs_evals;
+    steps = s.steps;
   }
   report(state, r, ref);
   state.counters["rhs_evals"] = benchmark::Counter(static_cast<double>(evals));
+  state.counters["steps"] = benchmark::Counter(static_cast<double>(steps));
 }
 
 void traj_golf(benchmark::State& state, traj::Method method) {
@@ -97,6 +105,64 @@ void BM_OdeintGolfSpin(benchmark::State& state) {
   report(state, r, ref);
 }
 BENCHMARK(BM_OdeintGolfSpin)->Arg(9);
+
+// Odeint on the bullet or the rocket: `impact(tol, evals)` is the case's odeint_impact.
+template <class Impact>
+void odeint_run(benchmark::State& state, Impact impact, double ref) {
+  const double tol = tol_of(state);
+  odeint_bench::Impact r;
+  for (auto _ : state) {
+    const odeint_bench::Impact i = impact(tol, nullptr);
+    benchmark::DoNotOptimize(i);
+    r = i;
+  }
+  report(state, r.range, ref);
+  state.counters["steps"] = benchmark::Counter(static_cast<double>(r.steps));
+  long evals = 0;  // counted outside the timed loop
+  impact(tol, &evals);
+  state.counters["rhs_evals"] = benchmark::Counter(static_cast<double>(evals));
+  state.counters["ref_gap_m"] = benchmark::Counter(std::fabs(impact(1e-13, nullptr).range - ref));
+}
+
+// The G7 bullet (6.5 Creedmoor 140 gr, 1 deg, 10 mph crosswind).
+double bullet_reference() {
+  static const double ref =
+      traj::integrate(bullet::problem(1e-14, traj::Method::dop853), 0.0, nullptr).range.value();
+  return ref;
+}
+
+void BM_TrajBulletG7(benchmark::State& state) {
+  traj_run(state, bullet::problem(tol_of(state), traj::Method::dopri5), bullet_reference());
+}
+BENCHMARK(BM_TrajBulletG7)->Arg(9)->Arg(10);
+
+void BM_TrajBulletG7Dop853(benchmark::State& state) {
+  traj_run(state, bullet::problem(tol_of(state), traj::Method::dop853), bullet_reference());
+}
+BENCHMARK(BM_TrajBulletG7Dop853)->Arg(9)->Arg(10)->Arg(11);
+
+void BM_OdeintBulletG7(benchmark::State& state) { odeint_run(state, bullet::odeint_impact, bullet_reference()); }
+BENCHMARK(BM_OdeintBulletG7)->Arg(9);
+
+// The model rocket on the D10 demo thrust curve.
+double rocket_reference() {
+  static const double ref =
+      traj::integrate(rocket::problem(1e-14, traj::Method::dop853), 0.0, nullptr).range.value();
+  return ref;
+}
+
+void BM_TrajRocket(benchmark::State& state) {
+  traj_run(state, rocket::problem(tol_of(state), traj::Method::dopri5), rocket_reference());
+}
+BENCHMARK(BM_TrajRocket)->Arg(9)->Arg(10);
+
+void BM_TrajRocketDop853(benchmark::State& state) {
+  traj_run(state, rocket::problem(tol_of(state), traj::Method::dop853), rocket_reference());
+}
+BENCHMARK(BM_TrajRocketDop853)->Arg(9)->Arg(10)->Arg(11);
+
+void BM_OdeintRocket(benchmark::State& state) { odeint_run(state, rocket::odeint_impact, rocket_reference()); }
+BENCHMARK(BM_OdeintRocket)->Arg(9);
 
 }  // namespace
 
