@@ -134,7 +134,7 @@ double bullet_reference() {
 void BM_TrajBulletG7(benchmark::State& state) {
   traj_run(state, bullet::problem(tol_of(state), traj::Method::dopri5), bullet_reference());
 }
-BENCHMARK(BM_TrajBulletG7)->Arg(9)->Arg(10);
+BENCHMARK(BM_TrajBulletG7)->Arg(9)->Arg(10)->Arg(11);
 
 void BM_TrajBulletG7Dop853(benchmark::State& state) {
   traj_run(state, bullet::problem(tol_of(state), traj::Method::dop853), bullet_reference());
@@ -142,7 +142,7 @@ void BM_TrajBulletG7Dop853(benchmark::State& state) {
 BENCHMARK(BM_TrajBulletG7Dop853)->Arg(9)->Arg(10)->Arg(11);
 
 void BM_OdeintBulletG7(benchmark::State& state) { odeint_run(state, bullet::odeint_impact, bullet_reference()); }
-BENCHMARK(BM_OdeintBulletG7)->Arg(9);
+BENCHMARK(BM_OdeintBulletG7)->Arg(9)->Arg(10)->Arg(11);
 
 // The model rocket on the D10 demo thrust curve.
 double rocket_reference() {
@@ -154,7 +154,7 @@ double rocket_reference() {
 void BM_TrajRocket(benchmark::State& state) {
   traj_run(state, rocket::problem(tol_of(state), traj::Method::dopri5), rocket_reference());
 }
-BENCHMARK(BM_TrajRocket)->Arg(9)->Arg(10);
+BENCHMARK(BM_TrajRocket)->Arg(9)->Arg(10)->Arg(11);
 
 void BM_TrajRocketDop853(benchmark::State& state) {
   traj_run(state, rocket::problem(tol_of(state), traj::Method::dop853), rocket_reference());
@@ -162,7 +162,7 @@ void BM_TrajRocketDop853(benchmark::State& state) {
 BENCHMARK(BM_TrajRocketDop853)->Arg(9)->Arg(10)->Arg(11);
 
 void BM_OdeintRocket(benchmark::State& state) { odeint_run(state, rocket::odeint_impact, rocket_reference()); }
-BENCHMARK(BM_OdeintRocket)->Arg(9);
+BENCHMARK(BM_OdeintRocket)->Arg(9)->Arg(10)->Arg(11);
 
 }  // namespace
 
