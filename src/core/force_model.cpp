@@ -52,7 +52,11 @@ System::System(const Problem& p)
       constant_air_(p.atmosphere.model == AtmosphereModel::constant),
       wind_(p.wind),
       wind_varies_(p.wind.varies()) {
-  if (p.drag && !magnus_owns_drag(p)) {
+  // A device replacing the body drag takes the body's drag model with it (below).
+  const bool replaced = std::any_of(p.recovery.begin(), p.recovery.end(),
+                                    [](const RecoveryDevice& d) { return d.replaces_body_drag; }) &&
+                        p.drag && !std::holds_alternative<StandardDrag>(p.drag->model);
+  if (p.drag && !magnus_owns_drag(p) && !replaced) {
     if (const auto* sd = std::get_if<StandardDrag>(&p.drag->model)) {
       forces_.emplace_back(StandardDragForce(*sd, p.body.diameter));
     } else {
@@ -65,14 +69,30 @@ System::System(const Problem& p)
     forces_.emplace_back(MassRateForce{*p.mass_rate});
     breakpoints_.push_back(p.mass_rate->duration);
   }
+  if (p.rocket && p.rocket->ejection_delay) {
+    ejection_ = burn_time(p.rocket->motor) + *p.rocket->ejection_delay;
+    breakpoints_.push_back(ejection_);
+  }
+  if (!p.recovery.empty()) {
+    // Ramped out as the replacing device inflates.
+    std::optional<DragForce> body;
+    if (replaced && p.drag && !magnus_owns_drag(p)) body.emplace(*p.drag, p.body.area, p.body.diameter);
+    forces_.emplace_back(RecoveryForce(p.recovery, std::move(body)));
+    // Deployments at a known time: from the start.
+    for (std::size_t i = 0; i < p.recovery.size(); ++i) {
+      const RecoveryDevice& d = p.recovery[i];
+      if (d.kind == DeployKind::time) deploy(i, d.time + d.delay);
+      if (d.kind == DeployKind::ejection && ejection_ < kNever) deploy(i, ejection_ + d.delay);
+    }
+  }
   if (p.has_coriolis()) forces_.emplace_back(CoriolisForce(*p.earth));
   std::sort(breakpoints_.begin(), breakpoints_.end());
   // Fast path, decided once: plain drag (and a constant-C_L lift) as the only
   // forces, in constant air and a uniform wind, on a non-rotating Earth.
   const auto* cl = p.spin ? std::get_if<ConstantCl>(&p.spin->model) : nullptr;
   const bool lift_ok = !p.spin || (cl && p.spin->rate != 0.0 && p.body.area > 0.0);
-  if (p.drag && !guide_ && !p.rocket && !p.mass_rate && lift_ok && constant_air_ && !wind_varies_ &&
-      !p.has_coriolis()) {
+  if (p.drag && p.recovery.empty() && !guide_ && !p.rocket && !p.mass_rate && lift_ok && constant_air_ &&
+      !wind_varies_ && !p.has_coriolis()) {
     if (const auto* lin = std::get_if<LinearDrag>(&p.drag->model)) {
       fast_ = Fast::drag;
       lin_ = lin->k;
@@ -87,6 +107,27 @@ System::System(const Problem& p)
       fast_ = Fast::drag_lift;
       lift_ = (0.5 * atmosphere_.constant.density * p.body.area * cl->cl * (p.spin->rate > 0 ? 1.0 : -1.0)) *
               p.spin->axis;
+    }
+  }
+}
+
+const RecoveryForce* System::recovery() const {
+  for (const ForceModel& f : forces_)
+    if (const auto* r = std::get_if<RecoveryForce>(&f)) return r;
+  return nullptr;
+}
+
+void System::add_breakpoint(double t) {
+  breakpoints_.insert(std::upper_bound(breakpoints_.begin(), breakpoints_.end(), t), t);
+}
+
+void System::deploy(std::size_t i, double t) {
+  for (ForceModel& f : forces_) {
+    if (auto* r = std::get_if<RecoveryForce>(&f)) {
+      r->deploy(i, t);
+      add_breakpoint(t);
+      const double ti = r->devices()[i].inflation_time;
+      if (ti > 0.0) add_breakpoint(t + ti);
     }
   }
 }

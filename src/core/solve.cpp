@@ -56,12 +56,13 @@ std::string_view closed_form_blocker(const Problem& p) {
   if (p.rocket) return "a rocket is on";
   if (p.mass_rate) return "mass_rate is on";
   if (p.has_coriolis()) return "the Earth's rotation is on";
+  if (!p.recovery.empty()) return "recovery devices are on";
   return {};
 }
 
 Summary integrate(const Problem& p, double interval, const SampleSink& sink, const DownrangeGrid& grid,
                   const DownrangeSink& rows) {
-  const System sys(p);
+  System sys(p);  // the tracker switches recovery devices on
   const StateVec x0 = make_state(p.launch.position, p.launch.velocity, p.body.mass);
   Tracker tr(p, sys, interval, sink, x0, grid, rows);
   const DriveCounts n = drive_method(p, sys, tr);
@@ -83,6 +84,10 @@ Summary solve(const Problem& p, const SolveOptions& opt, const SampleSink& sink,
   Summary s = closed_form_applies(p) && !opt.force_numeric ? VacuumFlight(p).run(opt.interval, sink, grid, rows)
                                                             : integrate(p, opt.interval, sink, grid, rows);
   flag_overflow(s);
+  if (s.solver == "analytic") {  // the closed form's events: its apex and impact
+    if (s.apex) s.events.push_back({"apogee", s.apex});
+    if (s.impact) s.events.push_back({"impact", s.impact});
+  }
   return s;
 }
 

@@ -92,7 +92,7 @@ Summary VacuumFlight::run(double interval, const SampleSink& sink, const Downran
       if (!(t <= T_)) break;
       StateVec x = state(t);
       x.segment<3>(0) += (d - (position(t) - r0_).dot(down_)) * down_;  // exactly d downrange
-      rows(d, Sample{t, x, {}});
+      rows(d, Sample{t, x, {}, {}});
       if (!(distances.time(k + 1) <= grid.to) && std::isfinite(grid.to)) {
         t_end = t;
         ended_downrange = t < T_;
@@ -108,9 +108,9 @@ Summary VacuumFlight::run(double interval, const SampleSink& sink, const Downran
     for (long i = 0; i <= n; ++i) {
       const double t = times.time(i);
       if (i > 0 && t >= t_end) break;
-      sink(Sample{t, state(t), {}});
+      sink(Sample{t, state(t), {}, {}});
     }
-    if (t_end > 0.0) sink(Sample{t_end, end, {}});
+    if (t_end > 0.0) sink(Sample{t_end, end, {}, ended_downrange ? "" : reaches_ ? "impact" : "ground"});
   }
   Summary s;
   s.status = ended_downrange ? Status::downrange : reaches_ ? Status::impact : Status::ground;
