@@ -244,6 +244,7 @@ Action setup_aim(CLI::App& app) {
       ->type_name("LENGTH");
   add_output_option(*sub, opt->output, "Write the answer");
   add_precision_option(*sub);
+  add_pretty_option(*sub);
   return [sub, opt]() { return sub->parsed() ? run(*opt) : -1; };
 }
 

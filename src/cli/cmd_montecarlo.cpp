@@ -231,7 +231,8 @@ int run(const McOptions& o) {
     if (!o.input.files.empty() || o.samples > 0) throw io::InputError("--merge takes only per-sample files");
     return merge(o);
   }
-  if (o.input.files.size() > 1) throw io::InputError("montecarlo takes one scenario file");
+  const std::vector<std::string> files = o.input.sources();
+  if (files.size() > 1) throw io::InputError("montecarlo takes one scenario file");
   if (o.samples == 0) throw io::InputError("montecarlo: give --samples N (N > 0)");
   std::vector<Uncertain> params;
   for (const std::string& s : o.normal) params.push_back(parse_uncertain(s, true));
@@ -247,7 +248,7 @@ int run(const McOptions& o) {
                                      "for exact percentiles (40 bytes a sample)",
                                      o.samples, count, kMaxExactSamples));
   }
-  const io::Varier varier = load_varier(o.input.files.empty() ? "" : o.input.files[0], o.input, paths);
+  const io::Varier varier = load_varier(files.empty() ? "" : files[0], o.input, paths);
   for (std::size_t p = 0; p < params.size(); ++p) read_values(params[p], p, varier);
   const io::Scenario& base = varier.base();
   const bool json_samples = o.samples_format == "json";
@@ -360,6 +361,7 @@ Action setup_montecarlo(CLI::App& app) {
   add_output_option(*sub, opt->output, "Write the statistics");
   add_jobs_option(*sub, opt->jobs);
   add_precision_option(*sub);
+  add_pretty_option(*sub);
   return [sub, opt]() { return sub->parsed() ? run(*opt) : -1; };
 }
 

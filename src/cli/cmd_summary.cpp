@@ -38,10 +38,7 @@ struct Result {
 int run(const SummaryOptions& o) {
   std::vector<io::Override> overrides;
   for (const std::string& s : o.input.sets) overrides.push_back(io::parse_override(s));
-  std::vector<std::string> files = o.input.files;
-  if (files.empty() && overrides.empty()) {
-    throw io::InputError("no scenario: give a file, '-' for stdin, or --set key=value");
-  }
+  const std::vector<std::string> files = o.input.sources();
   const bool csv = o.format == "csv";
   // Unreadable files fail before any output (exit 3), not in the middle of the stream.
   for (const std::string& f : files) {
@@ -153,6 +150,7 @@ Action setup_summary(CLI::App& app) {
   add_output_option(*sub, opt->output, "Write the summaries");
   add_jobs_option(*sub, opt->jobs);
   add_precision_option(*sub);
+  add_pretty_option(*sub);
   return [sub, opt]() { return sub->parsed() ? run(*opt) : -1; };
 }
 

@@ -39,9 +39,10 @@ struct Row {
 };
 
 int run(const SweepOptions& o) {
-  if (o.input.files.size() > 1) throw io::InputError("sweep takes one scenario file");
+  const std::vector<std::string> files = o.input.sources();
+  if (files.size() > 1) throw io::InputError("sweep takes one scenario file");
   const std::vector<std::string> paths = varied_paths(o.vary);
-  const io::Varier varier = load_varier(o.input.files.empty() ? "" : o.input.files[0], o.input, paths);
+  const io::Varier varier = load_varier(files.empty() ? "" : files[0], o.input, paths);
   const Grid grid(o.vary, varier);
   const Shard shard = parse_shard(o.shard);
   const std::size_t last = shard.end(grid.size());
@@ -100,6 +101,7 @@ Action setup_sweep(CLI::App& app) {
   add_output_option(*sub, opt->output, "Write the summaries");
   add_jobs_option(*sub, opt->jobs);
   add_precision_option(*sub);
+  add_pretty_option(*sub);
   return [sub, opt]() { return sub->parsed() ? run(*opt) : -1; };
 }
 

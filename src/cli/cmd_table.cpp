@@ -96,6 +96,7 @@ Action setup_table(CLI::App& app) {
   sub->add_option("--format", opt->format, "csv or json")->check(one_of({"csv", "json"}));
   add_output_option(*sub, opt->output, "Write the table");
   add_precision_option(*sub);
+  add_pretty_option(*sub);
   return [sub, opt]() { return sub->parsed() ? run(*opt) : -1; };
 }
 

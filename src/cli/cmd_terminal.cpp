@@ -113,6 +113,7 @@ Action setup_terminal(CLI::App& app) {
   sub->add_option("--gravity", opt->gravity, "Gravity (default 9.8 m/s^2 | 32.2 ft/s^2)");
   sub->add_option("--format", opt->format, "json or csv")->check(one_of({"json", "csv"}));
   add_precision_option(*sub);
+  add_pretty_option(*sub);
   return [sub, opt]() { return sub->parsed() ? run(*opt) : -1; };
 }
 

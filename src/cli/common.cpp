@@ -6,8 +6,11 @@
 #include <string>
 #include <utility>
 
+#include <unistd.h>
+
 #include <fmt/format.h>
 
+#include "traj/io/batch.hpp"
 #include "traj/io/error.hpp"
 #include "traj/io/limits.hpp"
 #include "usage.hpp"
@@ -34,17 +37,37 @@ void ScenarioInput::add_options(CLI::App& app) {
   app.add_option("--solver", solver, "auto (closed form when it applies), analytic or numeric")->transform(to_enum);
 }
 
+std::vector<std::string> ScenarioInput::sources() const {
+  if (!files.empty() || !sets.empty()) return files;
+  constexpr const char* kHow = "give a file, '-' for stdin, or --set key=value";
+  if (isatty(STDIN_FILENO)) throw io::InputError(fmt::format("no scenario: {}", kHow));
+  // A pipe or a file on stdin: read as '-' would be, unless there is nothing in it
+  // (a script's </dev/null): then the usage error as with a terminal.
+  const int c = std::getc(stdin);
+  if (c == EOF) throw io::InputError(fmt::format("no scenario: stdin is empty ({})", kHow));
+  std::ungetc(c, stdin);
+  return {"-"};
+}
+
 std::vector<io::Scenario> ScenarioInput::load() const {
   std::vector<io::Override> overrides;
   for (const std::string& s : sets) overrides.push_back(io::parse_override(s));
+  const std::vector<std::string> paths = sources();
   std::vector<io::Scenario> all;
-  if (files.empty()) {
-    if (overrides.empty()) throw io::InputError("no scenario: give a file, '-' for stdin, or --set key=value");
-    all = io::parse_scenarios("{}", io::SourceInfo{"--set", ""}, overrides);
-  }
-  for (const std::string& f : files) {
-    auto batch = io::load_scenarios(f, overrides);
-    for (auto& s : batch) all.push_back(std::move(s));
+  if (paths.empty()) all = io::parse_scenarios("{}", io::SourceInfo{"--set", ""}, overrides);
+  // Each file as traj summary reads it: one object, an array, or JSON Lines.
+  std::vector<io::BatchEntry> entries;
+  for (const std::string& f : paths) {
+    io::DocumentReader reader(f);
+    io::Document d;
+    while (reader.next(d)) {
+      entries.clear();
+      io::parse_document_entries(d, overrides, entries);
+      for (io::BatchEntry& e : entries) {
+        if (!e.scenario) throw io::InputError(e.error);
+        all.push_back(std::move(*e.scenario));
+      }
+    }
   }
   for (const io::Scenario& s : all) {
     if (solver == SolverChoice::analytic && !closed_form_applies(s.problem)) {

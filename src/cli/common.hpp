@@ -69,6 +69,10 @@ struct ScenarioInput {
   SolverChoice solver = SolverChoice::automatic;
 
   void add_options(CLI::App& app);
+  // The files to read: those given; with none (and no --set) "-" when stdin is not a
+  // terminal, as if '-' were given. Throws InputError ("no scenario: ...") when there is
+  // nothing to read: no file, no --set, and stdin a terminal or empty.
+  std::vector<std::string> sources() const;
   // Loads and validates everything before any output is written.
   std::vector<io::Scenario> load() const;
   SolveOptions options_for(const io::Scenario& s, double interval_override) const;

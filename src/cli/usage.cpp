@@ -276,4 +276,10 @@ void add_precision_option(CLI::App& app) {
       ->check(whole_number(1, 17));
 }
 
+void add_pretty_option(CLI::App& app) {
+  app.add_flag_function(
+      "--pretty", [](std::int64_t) { io::set_pretty_json(true); },
+      "JSON output indented, one key a line (a batch is then no longer JSON Lines)");
+}
+
 }  // namespace traj::cli

@@ -40,4 +40,7 @@ void add_jobs_option(CLI::App& app, unsigned& jobs);
 // --precision N on a subcommand that prints numbers: sets io's number format.
 void add_precision_option(CLI::App& app);
 
+// --pretty on a subcommand with JSON output: indented JSON (io::set_pretty_json).
+void add_pretty_option(CLI::App& app);
+
 }  // namespace traj::cli

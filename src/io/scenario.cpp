@@ -153,6 +153,13 @@ json parse_document(std::string_view text, const std::string& name) {
   }
 }
 Scenario build_scenario(const json& j, const std::string& prefix, const SourceInfo& src, std::size_t index) {
+  // traj's own outputs piped back in: say what they are rather than "unknown key".
+  if (j.is_object() && j.contains("summary") && j.contains("trajectory")) {
+    throw InputError("this is traj run's output (a \"summary\"/\"trajectory\" object), not a scenario");
+  }
+  if (j.is_object() && j.contains("status") && j.contains("solver") && !j.contains("launch")) {
+    throw InputError("this is traj summary's output (a summary record), not a scenario");
+  }
   auto values = std::make_shared<const ScenarioValues>(read_values(j, prefix, src, index));
   Scenario s = derive(*values);
   s.values = std::move(values);

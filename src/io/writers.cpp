@@ -18,6 +18,7 @@ namespace traj::io {
 namespace {
 
 std::atomic<int> g_digits{0};  // set_significant_digits; 0: shortest round-trip
+std::atomic<bool> g_pretty{false};  // set_pretty_json
 
 struct Conv {
   UnitSystem u;
@@ -334,6 +335,11 @@ void append_json_string(std::string& out, std::string_view s) {
   out += '"';
 }
 
+void set_pretty_json(bool pretty) { g_pretty.store(pretty, std::memory_order_relaxed); }
+
+JsonWriter::JsonWriter(std::string& out, bool exact)
+    : out_(out), digits_(exact ? 0 : -1), pretty_(!exact && g_pretty.load(std::memory_order_relaxed)) {}
+
 void JsonWriter::separate() {
   if (after_key_) {  // the value of a key: the comma went before the key
     after_key_ = false;
@@ -343,6 +349,10 @@ void JsonWriter::separate() {
     const std::uint64_t bit = std::uint64_t{1} << (depth_ - 1);
     if (has_elements_ & bit) out_ += ',';
     has_elements_ |= bit;
+    if (pretty_) {
+      out_ += '\n';
+      out_.append(2 * static_cast<std::size_t>(depth_), ' ');
+    }
   }
 }
 
@@ -356,6 +366,10 @@ void JsonWriter::open(char c) {
 
 void JsonWriter::close(char c) {
   if (depth_ == 0 || after_key_) throw std::logic_error("JsonWriter: unbalanced close");
+  if (pretty_ && (has_elements_ >> (depth_ - 1) & 1u)) {  // an empty container stays "[]"
+    out_ += '\n';
+    out_.append(2 * static_cast<std::size_t>(depth_ - 1), ' ');
+  }
   out_ += c;
   --depth_;
 }
@@ -380,7 +394,7 @@ JsonWriter& JsonWriter::end_array() {
 JsonWriter& JsonWriter::key(std::string_view k) {
   separate();
   append_json_string(out_, k);
-  out_ += ':';
+  out_ += pretty_ ? ": " : ":";
   after_key_ = true;
   return *this;
 }

@@ -66,6 +66,11 @@ int significant_digits();
 // `digits` overrides the format (0: shortest round-trip) when >= 0.
 void append_number(std::string& out, double v, std::string_view if_not_finite, int digits = -1);
 
+// --pretty: every JsonWriter not `exact` writes indented JSON (two spaces a
+// level, one key or element a line) instead of one line a record. Set once,
+// before the output is written.
+void set_pretty_json(bool pretty);
+
 // JSON string literal with escapes.
 void append_json_string(std::string& out, std::string_view s);
 
@@ -80,7 +85,8 @@ class JsonWriter {
  public:
   // `exact`: shortest round-trip numbers whatever set_significant_digits says
   // (records meant to be read back, as Monte Carlo's per-sample files).
-  explicit JsonWriter(std::string& out, bool exact = false) : out_(out), digits_(exact ? 0 : -1) {}
+  // Exact records are also compact whatever set_pretty_json says.
+  explicit JsonWriter(std::string& out, bool exact = false);
 
   JsonWriter& begin_object();
   JsonWriter& end_object();
@@ -123,6 +129,7 @@ class JsonWriter {
   std::uint64_t has_elements_ = 0;  // bit d: the container at depth d has an element already
   int depth_ = 0;
   bool after_key_ = false;
+  bool pretty_ = false;
 };
 
 }  // namespace traj::io
