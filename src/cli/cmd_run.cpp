@@ -1,5 +1,7 @@
 // traj run: the sampled trajectory of each scenario, as CSV or JSON.
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include "commands.hpp"
 #include "common.hpp"
@@ -16,6 +18,8 @@ struct RunOptions {
   double interval = 0.0;
   std::string format = "csv";
   std::string output;
+  std::string columns;
+  bool header_units = false;
 };
 
 int run(const RunOptions& o) {
@@ -27,14 +31,20 @@ int run(const RunOptions& o) {
     io::check_row_count(s, o.input.options_for(s, o.interval).interval, origin);
   }
   const bool several = scenarios.size() > 1;
+  const bool csv = o.format == "csv";
+  std::vector<io::UnitSystem> systems;
+  for (const auto& s : scenarios) systems.push_back(s.units);
+  const std::optional<io::UnitSystem> units = header_units(o.header_units, o.format, systems);
+  // One set of columns for all (--columns picks among them, in its order); with several
+  // scenarios a trailing "scenario" column tells CSV rows apart.
+  io::Columns cols;
+  for (const auto& s : scenarios) cols.merge(io::Columns::of(s));
+  if (!o.columns.empty()) cols.pick(o.columns, csv && several);
   Warnings warnings;
   for (const auto& s : scenarios) warnings.settings(s);
   std::string out;
-  if (o.format == "csv") {
-    // One header for all; with several scenarios a trailing "scenario" column tells them apart.
-    io::Columns cols;
-    for (const auto& s : scenarios) cols.merge(io::Columns::of(s));
-    out = io::trajectory_csv_header(cols, several);
+  if (csv) {
+    out = io::trajectory_csv_header(cols, several, units);
     for (const auto& s : scenarios) {
       const Summary sum = solve(s.problem, o.input.options_for(s, o.interval),
                                 [&](const Sample& row) { io::append_trajectory_csv_row(out, s, cols, row, several); });
@@ -45,7 +55,7 @@ int run(const RunOptions& o) {
       std::vector<Sample> rows;
       const Summary sum =
           solve(s.problem, o.input.options_for(s, o.interval), [&](const Sample& row) { rows.push_back(row); });
-      io::append_run_json(out, s, sum, rows);
+      io::append_run_json(out, s, sum, rows, o.columns.empty() ? nullptr : &cols);
       warnings.result(s, sum);
     }
   }
@@ -64,6 +74,10 @@ Action setup_run(CLI::App& app) {
       ->type_name("TIME")
       ->transform(positive_si_quantity("--interval", io::Dim::time));
   sub->add_option("--format", opt->format, "csv or json")->check(one_of({"csv", "json"}));
+  sub->add_option("--columns", opt->columns,
+                  "Only these columns, in this order: t,x,y (CSV header and JSON rows; scenario and event too)")
+      ->type_name("LIST");
+  add_header_units_option(*sub, opt->header_units);
   add_output_option(*sub, opt->output, "Write the trajectory");
   add_precision_option(*sub);
   add_pretty_option(*sub);

@@ -2,6 +2,7 @@
 // scenario, for any number of scenarios: files, arrays, JSON Lines on stdin.
 // Scenarios run in parallel (-j), results come out in input order as they
 // are ready, and a bad scenario is an error record in place (exit 4).
+#include <cstdio>
 #include <memory>
 #include <optional>
 
@@ -25,6 +26,7 @@ struct SummaryOptions {
   std::string format = "json";
   std::string output;
   unsigned jobs = 0;
+  bool header_units = false;
 };
 
 struct Result {
@@ -33,6 +35,7 @@ struct Result {
   std::size_t failed = 0;
   bool from_array = false;
   std::string first_error;
+  std::vector<io::UnitSystem> units;  // of each summary in it, for --header-units
 };
 
 int run(const SummaryOptions& o) {
@@ -40,6 +43,7 @@ int run(const SummaryOptions& o) {
   for (const std::string& s : o.input.sets) overrides.push_back(io::parse_override(s));
   const std::vector<std::string> files = o.input.sources();
   const bool csv = o.format == "csv";
+  (void)header_units(o.header_units, o.format, {});  // --header-units with --format json: the usage error
   // Unreadable files fail before any output (exit 3), not in the middle of the stream.
   for (const std::string& f : files) {
     if (f != "-") io::DocumentReader check(f);
@@ -73,6 +77,7 @@ int run(const SummaryOptions& o) {
     r.records = r.failed = 0;
     r.from_array = false;
     r.first_error.clear();
+    r.units.clear();
     io::parse_document_entries(d, overrides, entries);
     for (io::BatchEntry& e : entries) {
       ++r.records;
@@ -88,6 +93,7 @@ int run(const SummaryOptions& o) {
         const Summary sum = solve(e.scenario->problem, so, nullptr);
         warnings.settings(*e.scenario);
         warnings.result(*e.scenario, sum);
+        r.units.push_back(e.scenario->units);
         if (csv) {
           io::append_summary_csv(r.text, *e.scenario, sum);
         } else {
@@ -110,10 +116,18 @@ int run(const SummaryOptions& o) {
   std::size_t records = 0, failed = 0;
   bool header_written = false;
   std::optional<Result> held;
+  // --header-units: the header names the first summary's unit system; a later one in the other
+  // system is counted (its row is in its own units, as its units column says).
+  std::optional<io::UnitSystem> header_system;
+  std::size_t other_units = 0;
+  auto header = [&]() {
+    return io::summary_csv_header(o.header_units ? header_system.value_or(io::UnitSystem::si)
+                                                 : std::optional<io::UnitSystem>());
+  };
   Progress progress(0);
   auto emit = [&](const Result& r) {
     if (csv && !header_written) {
-      out.write(io::summary_csv_header());
+      out.write(header());
       header_written = true;
     }
     out.write(r.text);
@@ -121,6 +135,10 @@ int run(const SummaryOptions& o) {
   auto consume = [&](Result& r) {
     records += r.records;
     failed += r.failed;
+    for (io::UnitSystem u : r.units) {
+      if (!header_system) header_system = u;
+      other_units += u != *header_system;
+    }
     progress.tick(r.records);
     if (records == 1 && r.failed == 1 && !r.from_array) {
       held = std::move(r);
@@ -136,8 +154,13 @@ int run(const SummaryOptions& o) {
   ordered_parallel<io::Document, Result>(resolve_jobs(o.jobs), produce, work, consume);
   progress.finish();
   if (held) throw io::InputError(held->first_error);
-  if (csv && !header_written) out.write(io::summary_csv_header());
+  if (csv && !header_written) out.write(header());
   out.commit();
+  if (o.header_units && other_units > 0) {
+    std::fprintf(stderr, "traj: warning: --header-units: %zu summaries are not in the header's %s units (see their "
+                 "units column)\n", other_units, std::string(io::to_string(*header_system)).c_str());
+    return kSomeFailed;
+  }
   return warnings.exit_code(failed);
 }
 }  // namespace
@@ -147,6 +170,7 @@ Action setup_summary(CLI::App& app) {
   auto opt = std::make_shared<SummaryOptions>();
   opt->input.add_options(*sub);
   sub->add_option("--format", opt->format, "json (JSON Lines) or csv")->check(one_of({"json", "csv"}));
+  add_header_units_option(*sub, opt->header_units);
   add_output_option(*sub, opt->output, "Write the summaries");
   add_jobs_option(*sub, opt->jobs);
   add_precision_option(*sub);

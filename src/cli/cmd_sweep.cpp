@@ -28,6 +28,7 @@ struct SweepOptions {
   std::string shard;
   std::string output;
   unsigned jobs = 0;
+  bool header_units = false;
 };
 
 struct Point {
@@ -49,12 +50,14 @@ int run(const SweepOptions& o) {
   std::size_t next = shard.begin(grid.size());
   const std::size_t total = last - next;
   const bool csv = o.format == "csv";
+  // One scenario: its unit system is every point's (units is no number --vary could change).
+  const std::optional<io::UnitSystem> units = header_units(o.header_units, o.format, {varier.base().units});
 
   Output out(o.output);
   if (csv && shard.k == 0) {
     std::string h;
-    append_value_header(h, paths);
-    h += io::summary_csv_header();
+    append_value_header(h, varier, units);
+    h += io::summary_csv_header(units);
     out.write(h);
   }
   std::size_t failed = 0;
@@ -98,6 +101,7 @@ Action setup_sweep(CLI::App& app) {
       ->required();
   sub->add_option("--format", opt->format, "csv (default) or json (JSON Lines)")->check(one_of({"csv", "json"}));
   add_shard_option(*sub, opt->shard, "grid points");
+  add_header_units_option(*sub, opt->header_units);
   add_output_option(*sub, opt->output, "Write the summaries");
   add_jobs_option(*sub, opt->jobs);
   add_precision_option(*sub);

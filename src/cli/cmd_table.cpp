@@ -27,6 +27,8 @@ struct TableOptions {
   std::string to;
   std::string format = "csv";
   std::string output;
+  std::string columns;
+  bool header_units = false;
 };
 
 // "812.5 yd" in the x column's unit.
@@ -37,6 +39,8 @@ int run(const TableOptions& o) {
   if (scenarios.size() != 1) throw io::InputError("table takes one scenario");
   const io::Scenario& s = scenarios[0];
   const io::TableDistance every = io::parse_table_distance(o.every, s, "--every");
+  const io::TableColumns columns = io::range_table_columns(s, o.columns);
+  const bool units = header_units(o.header_units, o.format, {s.units}).has_value();
   RangeTableOptions ro;
   ro.every = every.si;
   ro.force_numeric = o.input.options_for(s, 0.0).force_numeric;
@@ -73,10 +77,10 @@ int run(const TableOptions& o) {
 
   std::string out;
   if (o.format == "csv") {
-    out = io::range_table_csv_header(s);
-    for (const RangeRow& r : rows) io::append_range_table_csv_row(out, s, every, r);
+    out = io::range_table_csv_header(s, columns, every, units);
+    for (const RangeRow& r : rows) io::append_range_table_csv_row(out, s, columns, every, r);
   } else {
-    io::append_range_table_json(out, s, every, sum, rows);
+    io::append_range_table_json(out, s, columns, every, sum, rows);
   }
   write_output(o.output, out);
   return warnings.exit_code(0);
@@ -94,6 +98,9 @@ Action setup_table(CLI::App& app) {
       ->required();
   sub->add_option("--to", opt->to, "Last row (default: the end of the flight)")->type_name("LENGTH");
   sub->add_option("--format", opt->format, "csv or json")->check(one_of({"csv", "json"}));
+  sub->add_option("--columns", opt->columns, "Only these columns, in this order: x,drop_moa,windage_moa (CSV and JSON)")
+      ->type_name("LIST");
+  add_header_units_option(*sub, opt->header_units);
   add_output_option(*sub, opt->output, "Write the table");
   add_precision_option(*sub);
   add_pretty_option(*sub);

@@ -276,6 +276,24 @@ void add_precision_option(CLI::App& app) {
       ->check(whole_number(1, 17));
 }
 
+void add_header_units_option(CLI::App& app, bool& flag) {
+  app.add_flag("--header-units", flag,
+               "CSV header names with their units, as the output unit system says: x[m], speed[ft/s], t[s] "
+               "(dimensionless: no brackets)");
+}
+
+std::optional<io::UnitSystem> header_units(bool flag, const std::string& format,
+                                           const std::vector<io::UnitSystem>& units) {
+  if (!flag) return std::nullopt;
+  if (format != "csv") throw io::InputError(fmt::format("--header-units: only with --format csv, not {}", format));
+  for (io::UnitSystem u : units) {
+    if (u != units.front()) {
+      throw io::InputError("--header-units: the scenarios mix SI and English units (one header names one unit system)");
+    }
+  }
+  return units.empty() ? io::UnitSystem::si : units.front();
+}
+
 void add_pretty_option(CLI::App& app) {
   app.add_flag_function(
       "--pretty", [](std::int64_t) { io::set_pretty_json(true); },

@@ -40,6 +40,13 @@ void add_jobs_option(CLI::App& app, unsigned& jobs);
 // --precision N on a subcommand that prints numbers: sets io's number format.
 void add_precision_option(CLI::App& app);
 
+// --header-units on a subcommand with CSV output: the flag, and the unit system of the header
+// (std::nullopt without the flag). InputError when the flag is given with another --format, or
+// when `units` (the scenarios' unit systems) are not all one.
+void add_header_units_option(CLI::App& app, bool& flag);
+std::optional<io::UnitSystem> header_units(bool flag, const std::string& format,
+                                           const std::vector<io::UnitSystem>& units);
+
 // --pretty on a subcommand with JSON output: indented JSON (io::set_pretty_json).
 void add_pretty_option(CLI::App& app);
 

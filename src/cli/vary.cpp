@@ -1,5 +1,7 @@
 #include "vary.hpp"
 
+#include "traj/io/columns.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -164,6 +166,15 @@ io::Varier load_varier(const std::string& path, const ScenarioInput& in, const s
 void append_value_header(std::string& out, const std::vector<std::string>& paths) {
   for (const std::string& p : paths) {
     out += p;
+    out += ',';
+  }
+}
+
+void append_value_header(std::string& out, const io::Varier& v, std::optional<io::UnitSystem> units) {
+  if (!units) return append_value_header(out, v.paths());
+  for (std::size_t i = 0; i < v.paths().size(); ++i) {
+    const std::optional<io::Dim> d = v.dim(i);
+    out += io::column_header(v.paths()[i], d.value_or(io::Dim::none), *units);
     out += ',';
   }
 }

@@ -2,6 +2,7 @@
 // What sweep and montecarlo share: loading the one scenario they vary, and
 // the varied values as leading CSV columns / JSON keys.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,8 +41,10 @@ class Grid {
 // Reads and parses the single scenario of `path` with the --set overrides.
 io::Varier load_varier(const std::string& path, const ScenarioInput& in, const std::vector<std::string>& paths);
 
-// "launch.angle,wind.2," (each path a CSV column, then the summary header's).
+// "launch.angle,wind.2," (each path a CSV column, then the summary header's); with
+// `units` (--header-units), each path with the unit its values are in: "launch.speed[ft/s]".
 void append_value_header(std::string& out, const std::vector<std::string>& paths);
+void append_value_header(std::string& out, const io::Varier& v, std::optional<io::UnitSystem> units);
 void append_value_fields(std::string& out, const std::vector<double>& values);
 
 // Runs and formats one varied point: a summary row/line or an error record.

@@ -82,4 +82,13 @@ std::string column_label(const TrajectoryColumn& c, UnitSystem u) {
   return fmt::format("{} ({})", c.name, unit);
 }
 
+std::string column_header(std::string_view name, std::string_view unit) {
+  if (unit.empty()) return std::string(name);
+  return fmt::format("{}[{}]", name, unit);
+}
+
+std::string column_header(std::string_view name, Dim d, UnitSystem u) {
+  return column_header(name, d == Dim::none ? std::string_view() : unit_symbol(d, u));
+}
+
 }  // namespace traj::io

@@ -78,11 +78,15 @@ const Scenario& Varier::base() const { return impl_->base; }
 const std::vector<std::string>& Varier::paths() const { return impl_->paths; }
 bool Varier::direct(std::size_t i) const { return impl_->setters.at(i).has_value(); }
 
+std::optional<Dim> Varier::dim(std::size_t i) const {
+  const Impl& m = *impl_;
+  return m.setters.at(i) ? std::optional<Dim>(m.setters[i]->dim) : detail::path_dimension(m.paths[i]);
+}
+
 double Varier::value(std::size_t i, std::string_view text, std::string_view what) const {
   const Impl& m = *impl_;
   const std::optional<QuantityText> q = split_quantity(text);
-  const std::optional<Dim> d =
-      m.setters.at(i) ? std::optional<Dim>(m.setters[i]->dim) : detail::path_dimension(m.paths[i]);
+  const std::optional<Dim> d = dim(i);
   if (q && q->unit.empty() && std::isfinite(q->number)) return q->number;
   if (!d) {
     if (q && !q->unit.empty()) {

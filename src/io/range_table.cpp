@@ -1,11 +1,13 @@
 #include "traj/io/range_table.hpp"
 
+#include <algorithm>
 #include <array>
 #include <limits>
 #include <numbers>
 
 #include <fmt/format.h>
 
+#include "traj/io/columns.hpp"
 #include "traj/io/error.hpp"
 #include "traj/io/writers.hpp"
 #include "traj/spin_drift.hpp"
@@ -72,11 +74,13 @@ const TableColumn kSpinDrift{"spin_drift", [](UnitSystem u, const TableDistance&
                                return in_small(r.spin_drift.value_or(std::numeric_limits<double>::quiet_NaN()), u);
                              }};
 
-// f(column) for each column of a scenario's table, in order.
+// The table's column i: kColumns, then kSpinDrift.
+const TableColumn& column(std::size_t i) { return i < kColumns.size() ? kColumns[i] : kSpinDrift; }
+
+// f(column) for each column of `c`, in order.
 template <class F>
-void for_each_column(const Scenario& s, F&& f) {
-  for (const TableColumn& c : kColumns) f(c);
-  if (stability_factor(s.problem)) f(kSpinDrift);
+void for_each_column(const TableColumns& c, F&& f) {
+  for (std::size_t i : c) f(column(i));
 }
 
 }  // namespace
@@ -98,35 +102,66 @@ TableDistance parse_table_distance(std::string_view text, const Scenario& s, std
   return d;
 }
 
-std::string range_table_csv_header(const Scenario& s) {
+TableColumns range_table_columns(const Scenario& s, std::string_view list) {
+  TableColumns all(kColumns.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  if (stability_factor(s.problem)) all.push_back(kColumns.size());
+  if (list.empty()) return all;
+  std::string names;
+  for (std::size_t i : all) names += fmt::format("{}{}", names.empty() ? "" : ",", column(i).name);
+  TableColumns out;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    std::string_view name = list.substr(start, comma - start);
+    while (!name.empty() && name.front() == ' ') name.remove_prefix(1);
+    while (!name.empty() && name.back() == ' ') name.remove_suffix(1);
+    if (name.empty()) throw InputError(fmt::format("--columns: an empty column name; available: {}", names));
+    const auto it = std::find_if(all.begin(), all.end(), [&](std::size_t i) { return column(i).name == name; });
+    if (it == all.end()) {
+      const char* why = name == kSpinDrift.name ? "not in this table (it needs body.twist and drag)" : "unknown column";
+      throw InputError(fmt::format("--columns: \"{}\": {}; available: {}", one_line(name), why, names));
+    }
+    if (std::find(out.begin(), out.end(), *it) != out.end()) {
+      throw InputError(fmt::format("--columns: \"{}\" is listed twice", name));
+    }
+    out.push_back(*it);
+    if (comma == list.size()) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+std::string range_table_csv_header(const Scenario& s, const TableColumns& c, const TableDistance& x_unit, bool units) {
   std::string h;
-  for_each_column(s, [&](const TableColumn& c) {
+  for_each_column(c, [&](const TableColumn& col) {
     if (!h.empty()) h += ',';
-    h += c.name;
+    h += units ? column_header(col.name, col.unit(s.units, x_unit)) : std::string(col.name);
   });
   return h + '\n';
 }
 
-void append_range_table_csv_row(std::string& out, const Scenario& s, const TableDistance& x_unit, const RangeRow& r) {
+void append_range_table_csv_row(std::string& out, const Scenario& s, const TableColumns& c,
+                                const TableDistance& x_unit, const RangeRow& r) {
   bool first = true;
-  for_each_column(s, [&](const TableColumn& c) {
+  for_each_column(c, [&](const TableColumn& col) {
     if (!first) out += ',';
     first = false;
-    append_number(out, c.value(r, s.units, x_unit), "");
+    append_number(out, col.value(r, s.units, x_unit), "");
   });
   out += '\n';
 }
 
-void append_range_table_json(std::string& out, const Scenario& s, const TableDistance& x_unit, const Summary& sum,
-                             const std::vector<RangeRow>& rows) {
+void append_range_table_json(std::string& out, const Scenario& s, const TableColumns& c, const TableDistance& x_unit,
+                             const Summary& sum, const std::vector<RangeRow>& rows) {
   JsonWriter j(out);
   j.begin_object().field("name", s.name).field("units", to_string(s.units)).field("status", to_string(sum.status));
   j.key("columns").begin_object();
-  for_each_column(s, [&](const TableColumn& c) { j.field(c.name, c.unit(s.units, x_unit)); });
+  for_each_column(c, [&](const TableColumn& col) { j.field(col.name, col.unit(s.units, x_unit)); });
   j.end_object().key("table").begin_array();
   for (const RangeRow& r : rows) {
     j.begin_object();
-    for_each_column(s, [&](const TableColumn& c) { j.field(c.name, c.value(r, s.units, x_unit)); });
+    for_each_column(c, [&](const TableColumn& col) { j.field(col.name, col.value(r, s.units, x_unit)); });
     j.end_object();
   }
   j.end_array().end_object();

@@ -57,108 +57,109 @@ struct SummaryRow {
 };
 struct SummaryColumn {
   std::string_view name;
+  Dim dim;  // of a number: its unit in the header with --header-units
   CsvValue (*value)(const SummaryRow&);
 };
 
 const std::array kSummaryColumns{
-    SummaryColumn{"name", [](const SummaryRow& r) -> CsvValue { return std::string_view(r.s.name); }},
-    SummaryColumn{"status", [](const SummaryRow& r) -> CsvValue { return to_string(r.sum.status); }},
-    SummaryColumn{"solver", [](const SummaryRow& r) -> CsvValue { return std::string_view(r.sum.solver); }},
-    SummaryColumn{"units", [](const SummaryRow& r) -> CsvValue { return to_string(r.s.units); }},
-    SummaryColumn{"case", [](const SummaryRow& r) -> CsvValue { return to_string(r.s.launch_case); }},
-    SummaryColumn{"time_of_flight",
+    SummaryColumn{"name", Dim::none, [](const SummaryRow& r) -> CsvValue { return std::string_view(r.s.name); }},
+    SummaryColumn{"status", Dim::none, [](const SummaryRow& r) -> CsvValue { return to_string(r.sum.status); }},
+    SummaryColumn{"solver", Dim::none, [](const SummaryRow& r) -> CsvValue { return std::string_view(r.sum.solver); }},
+    SummaryColumn{"units", Dim::none, [](const SummaryRow& r) -> CsvValue { return to_string(r.s.units); }},
+    SummaryColumn{"case", Dim::none, [](const SummaryRow& r) -> CsvValue { return to_string(r.s.launch_case); }},
+    SummaryColumn{"time_of_flight", Dim::time,
                   [](const SummaryRow& r) -> CsvValue {
                     if (!r.sum.time_of_flight) return {};
                     return *r.sum.time_of_flight;
                   }},
-    SummaryColumn{"range",
+    SummaryColumn{"range", Dim::length,
                   [](const SummaryRow& r) -> CsvValue {
                     if (!r.sum.range) return {};
                     return r.c.len(*r.sum.range);
                   }},
-    SummaryColumn{"apex_time", [](const SummaryRow& r) { return r.apex(time_of); }},
-    SummaryColumn{"apex_height", [](const SummaryRow& r) { return r.apex(component<1>); }},
-    SummaryColumn{"apex_x", [](const SummaryRow& r) { return r.apex(component<0>); }},
-    SummaryColumn{"apex_z", [](const SummaryRow& r) { return r.apex(component<2>); }},
-    SummaryColumn{"impact_time", [](const SummaryRow& r) { return r.impact(time_of); }},
-    SummaryColumn{"impact_x", [](const SummaryRow& r) { return r.impact(component<0>); }},
-    SummaryColumn{"impact_y", [](const SummaryRow& r) { return r.impact(component<1>); }},
-    SummaryColumn{"impact_z", [](const SummaryRow& r) { return r.impact(component<2>); }},
-    SummaryColumn{"impact_vx", [](const SummaryRow& r) { return r.impact(component<3>); }},
-    SummaryColumn{"impact_vy", [](const SummaryRow& r) { return r.impact(component<4>); }},
-    SummaryColumn{"impact_vz", [](const SummaryRow& r) { return r.impact(component<5>); }},
-    SummaryColumn{"impact_speed", [](const SummaryRow& r) { return r.impact(speed_of); }},
-    SummaryColumn{"impact_angle_deg", [](const SummaryRow& r) { return r.impact(angle_of); }},
-    SummaryColumn{"max_speed", [](const SummaryRow& r) -> CsvValue { return r.c.spd(r.sum.max_speed); }},
-    SummaryColumn{"steps", [](const SummaryRow& r) -> CsvValue { return static_cast<long>(r.sum.steps); }},
-    SummaryColumn{"rhs_evals", [](const SummaryRow& r) -> CsvValue { return static_cast<long>(r.sum.rhs_evals); }},
-    SummaryColumn{"terminal_velocity",
+    SummaryColumn{"apex_time", Dim::time, [](const SummaryRow& r) { return r.apex(time_of); }},
+    SummaryColumn{"apex_height", Dim::length, [](const SummaryRow& r) { return r.apex(component<1>); }},
+    SummaryColumn{"apex_x", Dim::length, [](const SummaryRow& r) { return r.apex(component<0>); }},
+    SummaryColumn{"apex_z", Dim::length, [](const SummaryRow& r) { return r.apex(component<2>); }},
+    SummaryColumn{"impact_time", Dim::time, [](const SummaryRow& r) { return r.impact(time_of); }},
+    SummaryColumn{"impact_x", Dim::length, [](const SummaryRow& r) { return r.impact(component<0>); }},
+    SummaryColumn{"impact_y", Dim::length, [](const SummaryRow& r) { return r.impact(component<1>); }},
+    SummaryColumn{"impact_z", Dim::length, [](const SummaryRow& r) { return r.impact(component<2>); }},
+    SummaryColumn{"impact_vx", Dim::speed, [](const SummaryRow& r) { return r.impact(component<3>); }},
+    SummaryColumn{"impact_vy", Dim::speed, [](const SummaryRow& r) { return r.impact(component<4>); }},
+    SummaryColumn{"impact_vz", Dim::speed, [](const SummaryRow& r) { return r.impact(component<5>); }},
+    SummaryColumn{"impact_speed", Dim::speed, [](const SummaryRow& r) { return r.impact(speed_of); }},
+    SummaryColumn{"impact_angle_deg", Dim::angle, [](const SummaryRow& r) { return r.impact(angle_of); }},
+    SummaryColumn{"max_speed", Dim::speed, [](const SummaryRow& r) -> CsvValue { return r.c.spd(r.sum.max_speed); }},
+    SummaryColumn{"steps", Dim::none, [](const SummaryRow& r) -> CsvValue { return static_cast<long>(r.sum.steps); }},
+    SummaryColumn{"rhs_evals", Dim::none, [](const SummaryRow& r) -> CsvValue { return static_cast<long>(r.sum.rhs_evals); }},
+    SummaryColumn{"terminal_velocity", Dim::speed,
                   [](const SummaryRow& r) -> CsvValue {
                     if (!r.sum.terminal_velocity) return {};
                     return r.c.spd(*r.sum.terminal_velocity);
                   }},
-    SummaryColumn{"spin_factor",
+    SummaryColumn{"spin_factor", Dim::none,
                   [](const SummaryRow& r) -> CsvValue {
                     if (!r.sum.launch_spin_factor) return {};
                     return *r.sum.launch_spin_factor;
                   }},
-    SummaryColumn{"max_acceleration",
+    SummaryColumn{"max_acceleration", Dim::acceleration,
                   [](const SummaryRow& r) -> CsvValue {
                     if (r.sum.solver != "numeric") return {};
                     return r.c.acc(r.sum.max_acceleration);
                   }},
     // Rocket fields: empty without a rocket, or when the run ended before the event.
-    SummaryColumn{"liftoff_time",
+    SummaryColumn{"liftoff_time", Dim::time,
                   [](const SummaryRow& r) -> CsvValue {
                     if (!r.sum.rocket || !r.sum.rocket->liftoff_time) return {};
                     return *r.sum.rocket->liftoff_time;
                   }},
-    SummaryColumn{"burnout_time",
+    SummaryColumn{"burnout_time", Dim::time,
                   [](const SummaryRow& r) -> CsvValue {
                     if (!r.burnout()) return {};
                     return r.burnout()->t;
                   }},
-    SummaryColumn{"burnout_speed",
+    SummaryColumn{"burnout_speed", Dim::speed,
                   [](const SummaryRow& r) -> CsvValue {
                     if (!r.burnout()) return {};
                     return r.c.spd(velocity(r.burnout()->x).norm());
                   }},
-    SummaryColumn{"burnout_altitude",
+    SummaryColumn{"burnout_altitude", Dim::length,
                   [](const SummaryRow& r) -> CsvValue {
                     if (!r.burnout()) return {};
                     return r.c.len(r.burnout()->x[1]);
                   }},
-    SummaryColumn{"burnout_mass",
+    SummaryColumn{"burnout_mass", Dim::mass,
                   [](const SummaryRow& r) -> CsvValue {
                     if (!r.burnout()) return {};
                     return r.c.mass(r.burnout()->x[6]);
                   }},
-    SummaryColumn{"total_impulse",
+    SummaryColumn{"total_impulse", Dim::impulse,
                   [](const SummaryRow& r) -> CsvValue {
                     if (!r.sum.rocket) return {};
                     return r.c.force(r.sum.rocket->total_impulse);
                   }},
-    SummaryColumn{"max_mach",
+    SummaryColumn{"max_mach", Dim::none,
                   [](const SummaryRow& r) -> CsvValue {
                     if (!r.sum.max_mach) return {};
                     return *r.sum.max_mach;
                   }},
     // The state where the run ended, always there; last, so the columns before keep their places.
-    SummaryColumn{"final_time", [](const SummaryRow& r) { return r.end(time_of); }},
-    SummaryColumn{"final_x", [](const SummaryRow& r) { return r.end(component<0>); }},
-    SummaryColumn{"final_y", [](const SummaryRow& r) { return r.end(component<1>); }},
-    SummaryColumn{"final_z", [](const SummaryRow& r) { return r.end(component<2>); }},
-    SummaryColumn{"final_vx", [](const SummaryRow& r) { return r.end(component<3>); }},
-    SummaryColumn{"final_vy", [](const SummaryRow& r) { return r.end(component<4>); }},
-    SummaryColumn{"final_vz", [](const SummaryRow& r) { return r.end(component<5>); }},
-    SummaryColumn{"final_speed", [](const SummaryRow& r) { return r.end(speed_of); }},
+    SummaryColumn{"final_time", Dim::time, [](const SummaryRow& r) { return r.end(time_of); }},
+    SummaryColumn{"final_x", Dim::length, [](const SummaryRow& r) { return r.end(component<0>); }},
+    SummaryColumn{"final_y", Dim::length, [](const SummaryRow& r) { return r.end(component<1>); }},
+    SummaryColumn{"final_z", Dim::length, [](const SummaryRow& r) { return r.end(component<2>); }},
+    SummaryColumn{"final_vx", Dim::speed, [](const SummaryRow& r) { return r.end(component<3>); }},
+    SummaryColumn{"final_vy", Dim::speed, [](const SummaryRow& r) { return r.end(component<4>); }},
+    SummaryColumn{"final_vz", Dim::speed, [](const SummaryRow& r) { return r.end(component<5>); }},
+    SummaryColumn{"final_speed", Dim::speed, [](const SummaryRow& r) { return r.end(speed_of); }},
     // Twist fields: empty without body.twist (or without drag).
-    SummaryColumn{"stability_factor",
+    SummaryColumn{"stability_factor", Dim::none,
                   [](const SummaryRow& r) -> CsvValue {
                     if (!r.sum.stability_factor) return {};
                     return *r.sum.stability_factor;
                   }},
-    SummaryColumn{"spin_drift",
+    SummaryColumn{"spin_drift", Dim::length,
                   [](const SummaryRow& r) -> CsvValue {
                     if (!r.sum.spin_drift) return {};
                     return r.c.len(*r.sum.spin_drift);
@@ -453,16 +454,69 @@ Columns Columns::all() {
   return c;
 }
 
-std::string trajectory_csv_header(const Columns& c, bool scenario_column) {
+std::vector<int> Columns::order(bool scenario_column) const {
+  if (!picked.empty()) return picked;
+  std::vector<int> o;
+  const auto cols = trajectory_columns();
+  for (std::size_t i = 0; i < cols.size(); ++i)
+    if (mask >> i & 1u) o.push_back(static_cast<int>(i));
+  if (scenario_column) o.push_back(kScenario);
+  if (event) o.push_back(kEvent);
+  return o;
+}
+
+void Columns::pick(std::string_view list, bool scenario_column) {
+  const std::vector<int> available = order(scenario_column);
+  const auto cols = trajectory_columns();
+  auto name_of = [&](int i) -> std::string_view {
+    return i == kScenario ? "scenario" : i == kEvent ? "event" : cols[static_cast<std::size_t>(i)].name;
+  };
+  std::string names;
+  for (int i : available) names += fmt::format("{}{}", names.empty() ? "" : ",", name_of(i));
+  std::vector<int> out;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    std::string_view name = list.substr(start, comma - start);
+    while (!name.empty() && name.front() == ' ') name.remove_prefix(1);
+    while (!name.empty() && name.back() == ' ') name.remove_suffix(1);
+    int index = name == "scenario" ? kScenario : name == "event" ? kEvent : -3;
+    for (std::size_t i = 0; i < cols.size(); ++i)
+      if (cols[i].name == name) index = static_cast<int>(i);
+    if (name.empty()) throw InputError(fmt::format("--columns: an empty column name; available: {}", names));
+    if (std::find(available.begin(), available.end(), index) == available.end()) {
+      std::string why = "unknown column";
+      if (index >= 0 && !cols[static_cast<std::size_t>(index)].needs.empty()) {
+        why = fmt::format("not in this output (it needs {})", cols[static_cast<std::size_t>(index)].needs);
+      } else if (index != -3) {
+        why = index == kScenario ? "not in this output (CSV with several scenarios only)" : "not in this output";
+      }
+      throw InputError(fmt::format("--columns: \"{}\": {}; available: {}", one_line(name), why, names));
+    }
+    if (std::find(out.begin(), out.end(), index) != out.end()) {
+      throw InputError(fmt::format("--columns: \"{}\" is listed twice", name));
+    }
+    out.push_back(index);
+    if (comma == list.size()) break;
+    start = comma + 1;
+  }
+  picked = std::move(out);
+}
+
+std::string trajectory_csv_header(const Columns& c, bool scenario_column, std::optional<UnitSystem> units) {
   std::string h;
   const auto cols = trajectory_columns();
-  for (std::size_t i = 0; i < cols.size(); ++i) {
-    if (!(c.mask >> i & 1u)) continue;
+  for (int i : c.order(scenario_column)) {
     if (!h.empty()) h += ',';
-    h += cols[i].name;
+    if (i == Columns::kScenario) {
+      h += "scenario";
+    } else if (i == Columns::kEvent) {
+      h += "event";
+    } else {
+      const TrajectoryColumn& col = cols[static_cast<std::size_t>(i)];
+      h += units ? column_header(col.name, col.dim, *units) : std::string(col.name);
+    }
   }
-  if (scenario_column) h += ",scenario";
-  if (c.event) h += ",event";
   h += '\n';
   return h;
 }
@@ -471,25 +525,23 @@ void append_trajectory_csv_row(std::string& out, const Scenario& s, const Column
                                bool scenario_column) {
   const auto cols = trajectory_columns();
   bool first = true;
-  for (std::size_t i = 0; i < cols.size(); ++i) {
-    if (!(c.mask >> i & 1u)) continue;
+  for (int i : c.order(scenario_column)) {
     if (!first) out += ',';
     first = false;
-    append_number(out, column_value(cols[i], row, s.units), "");
-  }
-  if (scenario_column) {
-    out += ',';
-    append_csv_field(out, s.name);
-  }
-  if (c.event) {
-    out += ',';
-    append_csv_field(out, row.event);
+    if (i == Columns::kScenario) {
+      append_csv_field(out, s.name);
+    } else if (i == Columns::kEvent) {
+      append_csv_field(out, row.event);
+    } else {
+      append_number(out, column_value(cols[static_cast<std::size_t>(i)], row, s.units), "");
+    }
   }
   out += '\n';
 }
 
-void append_run_json(std::string& out, const Scenario& s, const Summary& sum, const std::vector<Sample>& rows) {
-  const Columns c = Columns::of(s);
+void append_run_json(std::string& out, const Scenario& s, const Summary& sum, const std::vector<Sample>& rows,
+                     const Columns* picked) {
+  const std::vector<int> order = picked ? picked->order(false) : Columns::of(s).order(false);
   const auto cols = trajectory_columns();
   JsonWriter j(out);
   j.begin_object().key("summary").begin_object();
@@ -497,9 +549,14 @@ void append_run_json(std::string& out, const Scenario& s, const Summary& sum, co
   j.end_object().key("trajectory").begin_array();
   for (const Sample& row : rows) {
     j.begin_object();
-    for (std::size_t i = 0; i < cols.size(); ++i)
-      if (c.mask >> i & 1u) j.field(cols[i].name, column_value(cols[i], row, s.units));
-    if (c.event && !row.event.empty()) j.field("event", row.event);
+    for (int i : order) {
+      if (i == Columns::kEvent) {
+        if (!row.event.empty()) j.field("event", row.event);
+      } else if (i >= 0) {
+        const TrajectoryColumn& col = cols[static_cast<std::size_t>(i)];
+        j.field(col.name, column_value(col, row, s.units));
+      }
+    }
     j.end_object();
   }
   j.end_array().end_object();
@@ -534,11 +591,11 @@ void append_point_error_json(std::string& out, const std::vector<std::string>& v
   out += '\n';
 }
 
-std::string summary_csv_header() {
+std::string summary_csv_header(std::optional<UnitSystem> units) {
   std::string h;
   for (const SummaryColumn& col : kSummaryColumns) {
     if (!h.empty()) h += ',';
-    h += col.name;
+    h += units ? column_header(col.name, col.dim, *units) : std::string(col.name);
   }
   h += '\n';
   return h;

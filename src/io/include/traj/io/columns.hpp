@@ -35,6 +35,10 @@ std::string trajectory_column_names();
 // Axis label with the unit of `u`: "x (m)", "vy (ft/s)", "re".
 std::string column_label(const TrajectoryColumn& c, UnitSystem u);
 
+// CSV header name with the unit of `u`: "x[m]", "vy[ft/s]", "re" (--header-units).
+std::string column_header(std::string_view name, Dim d, UnitSystem u);
+std::string column_header(std::string_view name, std::string_view unit);
+
 // The column's value at `s`, in the unit system `u`.
 inline double column_value(const TrajectoryColumn& c, const Sample& s, UnitSystem u) {
   return from_si(c.value(s), c.dim, u);

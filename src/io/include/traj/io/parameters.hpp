@@ -8,11 +8,13 @@
 // a flag, a key --set would create inside an array) goes through --set's
 // own route: the value as an override on the JSON document, parsed again.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "traj/aim.hpp"
 #include "traj/io/scenario.hpp"
+#include "traj/io/units.hpp"
 
 namespace traj::io {
 
@@ -29,6 +31,9 @@ class Varier {
   const std::vector<std::string>& paths() const;
   // True when path i is set directly (no re-parse).
   bool direct(std::size_t i) const;
+
+  // The dimension of path i's values (nullopt: no unit is known for it).
+  std::optional<Dim> dim(std::size_t i) const;
 
   // The value of path i written as `text`, in the unit system apply() takes:
   // a bare number as it is (the scenario's units, as --set reads it), a number

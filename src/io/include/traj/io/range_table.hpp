@@ -25,11 +25,18 @@ TableDistance parse_table_distance(std::string_view text, const Scenario& s, std
 
 // The columns, in order: x,t,y,z,speed,mach,drop,drop_moa,drop_mil,windage,windage_moa,windage_mil,energy,angle_deg,
 // then spin_drift when the scenario has a twist and drag (traj::stability_factor); none otherwise.
-std::string range_table_csv_header(const Scenario& s);
+// --columns "x,drop,t": those, in that order (indices for the writers below; empty `list`: all).
+// Throws InputError naming an unknown, unavailable or repeated column and listing the available ones.
+using TableColumns = std::vector<std::size_t>;
+TableColumns range_table_columns(const Scenario& s, std::string_view list = {});
+// With `units` (--header-units), each name with the unit its JSON "columns" object gives: "x[yd]", "mach".
+std::string range_table_csv_header(const Scenario& s, const TableColumns& c, const TableDistance& x_unit,
+                                   bool units = false);
 // x in `x_unit`; the other lengths as README "Range tables" says (y, z: m | ft; drop, windage, spin_drift: cm | in).
-void append_range_table_csv_row(std::string& out, const Scenario& s, const TableDistance& x_unit, const RangeRow& r);
+void append_range_table_csv_row(std::string& out, const Scenario& s, const TableColumns& c,
+                                const TableDistance& x_unit, const RangeRow& r);
 // One line: {"name":...,"units":...,"status":...,"columns":{"x":"yd",...},"table":[{...},...]}
-void append_range_table_json(std::string& out, const Scenario& s, const TableDistance& x_unit, const Summary& sum,
-                             const std::vector<RangeRow>& rows);
+void append_range_table_json(std::string& out, const Scenario& s, const TableColumns& c, const TableDistance& x_unit,
+                             const Summary& sum, const std::vector<RangeRow>& rows);
 
 }  // namespace traj::io

@@ -22,21 +22,34 @@ namespace traj::io {
 struct Columns {
   std::uint32_t mask = 0;  // bit i: trajectory_columns()[i]
   bool event = false;      // the last column: the event on the row (a rocket or recovery devices)
+  // --columns: the output's columns in this order, as indices into trajectory_columns() or
+  // kScenario, kEvent; empty: every column of the mask, then scenario (if asked for), then event.
+  std::vector<int> picked;
+  static constexpr int kScenario = -1, kEvent = -2;
   static Columns of(const Scenario& s);  // the columns available for s
   static Columns all();                  // every column
   void merge(const Columns& o) {  // the union, for one header over several scenarios
     mask |= o.mask;
     event = event || o.event;
   }
+  // Restricts the output to `list` ("t,x,y"), in its order. Throws InputError naming
+  // an unknown, unavailable or repeated column and listing the available ones
+  // (scenario only when `scenario_column`).
+  void pick(std::string_view list, bool scenario_column);
+  std::vector<int> order(bool scenario_column) const;
 };
 
 // "t,x,y,z,vx,vy,vz,speed[,re][,cd][,mach][,spin,cl][,mass][,thrust][,scenario][,event]"
-std::string trajectory_csv_header(const Columns& c, bool scenario_column);
+// (or the picked columns); with `units`, each name with its unit: "x[m]", "t[s]", "re".
+std::string trajectory_csv_header(const Columns& c, bool scenario_column,
+                                  std::optional<UnitSystem> units = std::nullopt);
 void append_trajectory_csv_row(std::string& out, const Scenario& s, const Columns& c, const Sample& row,
                                bool scenario_column);
 
-// One line: {"summary": {...}, "trajectory": [{...}, ...]}
-void append_run_json(std::string& out, const Scenario& s, const Summary& sum, const std::vector<Sample>& rows);
+// One line: {"summary": {...}, "trajectory": [{...}, ...]}; the rows' keys are `picked`'s
+// columns when given (else every column of s).
+void append_run_json(std::string& out, const Scenario& s, const Summary& sum, const std::vector<Sample>& rows,
+                     const Columns* picked = nullptr);
 
 // One line of JSON (JSON Lines for several).
 void append_summary_json(std::string& out, const Scenario& s, const Summary& sum);
@@ -47,7 +60,8 @@ void append_summary_json(std::string& out, const Scenario& s, const Summary& sum
 void append_point_error_json(std::string& out, const std::vector<std::string>& value_keys,
                              const std::vector<double>& values, std::size_t index, std::string_view error);
 // One header, then one row per scenario: both from one column table (src/io/writers.cpp).
-std::string summary_csv_header();
+// With `units`, each name with its unit ("range[m]", "steps"), the unit table of the JSON writers.
+std::string summary_csv_header(std::optional<UnitSystem> units = std::nullopt);
 void append_summary_csv(std::string& out, const Scenario& s, const Summary& sum);
 
 // A CSV text field, the same in every CSV traj writes: control characters
