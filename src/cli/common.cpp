@@ -18,7 +18,7 @@
 namespace traj::cli {
 
 void ScenarioInput::add_options(CLI::App& app) {
-  app.add_option("scenarios", files, "Scenario files (JSON object or array); '-' reads stdin");
+  app.add_option("scenarios", files, "Scenario files (JSON object, array or JSON Lines); '-' reads stdin, as does no file when stdin is not a terminal");
   app.add_option("--set", sets, "Override a scenario value: key.path=value (repeatable)")->type_name("KEY=VALUE")
       ->allow_extra_args(false);  // one value per --set, so in "--set k=v -" the "-" stays positional
   // The names map to the enum; nothing else is accepted (CheckedTransformer would also take "0", "1", "2").
