@@ -59,8 +59,12 @@ std::vector<io::Scenario> ScenarioInput::load() const {
   std::vector<io::BatchEntry> entries;
   for (const std::string& f : paths) {
     io::DocumentReader reader(f);
-    io::Document d;
-    while (reader.next(d)) {
+    std::vector<io::Document> docs(1);
+    while (reader.next(docs.back())) docs.emplace_back();
+    docs.pop_back();
+    // A file of one line is one document, named as the file (not "FILE:1").
+    if (docs.size() == 1) docs[0].line = 0;
+    for (const io::Document& d : docs) {
       entries.clear();
       io::parse_document_entries(d, overrides, entries);
       for (io::BatchEntry& e : entries) {

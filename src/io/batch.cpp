@@ -45,9 +45,13 @@ bool DocumentReader::read_line(std::string& line) {
   line.clear();
   int c = 0;
   bool any = false;
+  newline_ = false;
   while ((c = getc_unlocked(f_)) != EOF) {
     any = true;
-    if (c == '\n') break;
+    if (c == '\n') {
+      newline_ = true;
+      break;
+    }
     line.push_back(static_cast<char>(c));
     if (line.size() > kMaxFileBytes || (!jsonl_ && bytes_ + line.size() > kMaxFileBytes)) {
       throw IoError(fmt::format("{}: larger than 64 MiB", path_));
@@ -70,7 +74,7 @@ bool DocumentReader::next(Document& d) {
     std::string head, line;
     while (read_line(line)) {
       head += line;
-      head += '\n';
+      if (newline_) head += '\n';  // as in the file, so a message's line:column is the file's
       if (blank(line)) continue;
       // A complete value on one line: JSON Lines. (A NUL byte would end the value early:
       // such a file is one document, and its parse names the byte.)
@@ -86,7 +90,7 @@ bool DocumentReader::next(Document& d) {
     // One document: the rest of the file.
     while (read_line(line)) {
       head += line;
-      head += '\n';
+      if (newline_) head += '\n';
     }
     done_ = true;
     d.text = std::move(head);

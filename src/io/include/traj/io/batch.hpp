@@ -43,6 +43,7 @@ class DocumentReader {
   std::string path_, base_dir_;
   std::FILE* f_ = nullptr;
   bool owned_ = false, started_ = false, jsonl_ = false, done_ = false;
+  bool newline_ = false;  // the last line read ended with a newline
   std::size_t line_no_ = 0, count_ = 0;
   std::size_t bytes_ = 0;  // read so far (a single document is limited to io::kMaxFileBytes)
 };
