@@ -14,7 +14,10 @@ ctest --test-dir build -j "$jobs" --output-on-failure
 if [ "${TRAJ_SKIP_ASAN:-0}" != 1 ]; then
   export ASAN_OPTIONS=detect_leaks=1
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release -DTRAJ_WERROR=ON -DTRAJ_SANITIZE=ON >/dev/null
+  # -O1: half the compile time of -O3 under the sanitizers (measured on one CLI source, 21 s
+  # against 39 s), which keeps the whole of .ci/run within its 30 minutes on 2 cores.
+  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" \
+    -DTRAJ_WERROR=ON -DTRAJ_SANITIZE=ON >/dev/null
   cmake --build build-asan -j "$jobs"
   ctest --test-dir build-asan -j "$jobs" --output-on-failure
 fi
