@@ -53,6 +53,10 @@ class System {
   // Times (s) where the right-hand side is not smooth; the driver ends steps on them.
   const std::vector<double>& breakpoints() const { return breakpoints_; }
   const std::optional<LaunchGuide>& guide() const { return guide_; }
+  // The rocket left the rail at t: from then on the rail no longer guides it.
+  void leave_rail(double t) {
+    if (guide_) guide_->left_rail = t;
+  }
 
   // The recovery devices (none: nullptr), and switching device i on at time t
   // (its deployment and the end of its inflation become breakpoints).

@@ -264,6 +264,7 @@ class Tracker {
       const double te = brent_root(s, t0, t1, s(t0), s(t1), kEventTol);
       r.rail_exit = EventPoint{te, te == t1 ? x1 : seg.at(te)};
       events_.push_back({te, r.rail_exit->x, "rail_exit"});
+      sys_.leave_rail(te);  // landing near the pad later is not back on the rail
     }
     if (held_ > t0 && held_ <= t1) events_.push_back({held_, held_ == t1 ? x1 : dense().at(held_), "liftoff"});
     if (!r.burnout && t1 == burnout_) {

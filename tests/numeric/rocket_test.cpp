@@ -164,6 +164,32 @@ TEST(RocketTest, RailGuidesAlongLaunchDirection) {
   EXPECT_GT(s.range.value(), 0.0);
 }
 
+TEST(RocketTest, RailDoesNotGuideTheLandingNearThePad) {
+  // A vertical 20 m rail: coming down in a crosswind, the rocket passes below 20 m again,
+  // and the rail (left at its exit) no longer guides it. The descent equals a plain drag
+  // body's flight from the rocket's apex state, so the landing agrees with it.
+  constexpr double kLandingTol = 1e-6;  // m, the same coast by two routes (tolerance-limited)
+  Problem p = constant_burn(1.0, 0.5, 0.25, 400.0);
+  p.rocket->rail_length = 20.0;
+  p.body.area = 0.005;
+  p.body.diameter = 0.08;
+  p.drag = DragDef{QuadraticDrag{ConstantCd{0.6}}};
+  p.atmosphere.constant.density = 1.2;
+  p.wind.velocity = Vec3(6, 0, 0);
+  const Summary s = solve(p, {}, nullptr);
+  ASSERT_TRUE(s.rocket->rail_exit && s.apex && s.impact);
+  Problem coast = p;
+  coast.rocket.reset();
+  coast.body.mass = 1.0;  // dry
+  coast.launch.position = position(s.apex->x);
+  coast.launch.velocity = velocity(s.apex->x);
+  const Summary c = solve(coast, {}, nullptr);
+  ASSERT_TRUE(c.impact);
+  EXPECT_NEAR(s.impact->t, s.apex->t + c.impact->t, kTimeTol * 1e3);
+  EXPECT_NEAR(s.impact->x[0], c.impact->x[0], kLandingTol);
+  EXPECT_NEAR(s.impact->x[3], c.impact->x[3], kLandingTol);  // m/s: the drag still turns it downwind
+}
+
 TEST(RocketTest, ThrustCurveBurnoutSpeedMatchesRocketEquation) {
   // No gravity, no drag: dv = -(I/m_p) dm/m, so dv = u_eff ln(m0/m1), u_eff = I_tot/m_prop.
   for (const char* file : {"Estes_C6.eng", "AeroTech_F32.eng", "Cesaroni_M1670.eng", "Estes_A8.rse"}) {

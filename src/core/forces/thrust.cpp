@@ -123,7 +123,7 @@ void LaunchGuide::constrain(double t, const Vec3& r, Vec3& accel, Vec3& vel_rate
     vel_rate.setZero();
     return;
   }
-  if (rail_length > 0.0 && on_rail(r)) accel = direction * accel.dot(direction);
+  if (rail_length > 0.0 && t < left_rail && on_rail(r)) accel = direction * accel.dot(direction);
 }
 
 void add_rocket(const Problem& p, std::vector<ForceModel>& forces, std::vector<double>& breakpoints,

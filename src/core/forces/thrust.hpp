@@ -27,12 +27,14 @@ struct ThrustForce {
 
 // The pad and the rail, applied to dx/dt after all forces are summed. It
 // holds the rocket on the pad until thrust exceeds weight (optional) and
-// constrains it to the launch direction along the rail.
+// constrains it to the launch direction along the rail, until it leaves it:
+// a rocket coming down near the pad is not put back on the rail.
 struct LaunchGuide {
   Vec3 origin = Vec3::Zero();  // m, launch point
   Vec3 direction = Vec3::UnitY();
   double rail_length = 0.0;    // m
   double liftoff = 0.0;        // s, held (dx/dt = 0 for position and velocity) before this
+  double left_rail = kNever;   // s, the rail exit once the tracker has located it (System::leave_rail)
   bool on_rail(const Vec3& r) const { return (r - origin).dot(direction) < rail_length; }
   void constrain(double t, const Vec3& r, Vec3& accel, Vec3& vel_rate) const;
 };
