@@ -184,6 +184,7 @@ int merge(const McOptions& o) {
   for (std::size_t i = 0; i < sources.size(); ++i)
     if (sources[i]->next()) heads.emplace(sources[i]->head.sample, i);
   McStatistics stats;
+  Warnings warnings("samples");  // the error records, as the single run reports them
   std::string units;
   std::optional<std::uint64_t> previous;
   while (!heads.empty()) {
@@ -206,6 +207,7 @@ int merge(const McOptions& o) {
                                        kMaxExactSamples));
     }
     stats.add(r);
+    if (r.status == "error") warnings.failed(fmt::format("{}: {}", src.where, r.error));
     if (src.next()) heads.emplace(src.head.sample, i);
   }
   std::string out;
@@ -215,7 +217,7 @@ int merge(const McOptions& o) {
   j.end_object();
   out += '\n';
   write_output(o.output, out);
-  return kOk;
+  return warnings.exit_code();
 }
 
 struct Draw {
@@ -224,6 +226,7 @@ struct Draw {
 struct Drawn {
   std::string text;  // the per-sample record, when --samples-out is given
   io::SampleRecord rec;
+  std::string failed;  // the warning line of an invalid draw ("" otherwise)
 };
 
 int run(const McOptions& o) {
@@ -267,7 +270,7 @@ int run(const McOptions& o) {
     return true;
   };
   const std::string units(io::to_string(base.units));
-  Warnings warnings;
+  Warnings warnings("samples");
   warnings.settings(base);
   auto work = [&](const Draw& d, Drawn& out) {
     thread_local io::Scenario s;
@@ -281,6 +284,7 @@ int run(const McOptions& o) {
                              : u.a + (u.b - u.a) * (counter_uniform(o.seed, d.sample, 2 * p) - 0x1.0p-53);
     }
     r.error.clear();
+    out.failed.clear();
     r.range = r.drift = r.apex = r.time_of_flight = r.impact_speed = r.impact_x = r.impact_z = kUndefined;
     try {
       varier.apply(r.values, s);
@@ -303,6 +307,7 @@ int run(const McOptions& o) {
     } catch (const io::InputError& e) {
       r.status = "error";
       r.error = fmt::format("sample {}: {}", d.sample, e.what());
+      out.failed = fmt::format("sample {} ({}): {}", d.sample, describe_values(paths, r.values), e.what());
     }
     out.text.clear();
     if (samples_out) {
@@ -315,7 +320,8 @@ int run(const McOptions& o) {
   };
   McStatistics stats(count);
   Progress progress(static_cast<std::size_t>(count));
-  auto consume = [&](Drawn& d) {  // in sample order
+  auto consume = [&](Drawn& d) {  // in sample order, so the lines shown are the first failures
+    if (!d.failed.empty()) warnings.failed(d.failed);
     progress.tick();
     if (samples_out) samples_out->write(d.text);
     stats.add(d.rec);

@@ -35,7 +35,7 @@ struct Point {
 };
 struct Row {
   std::string text;
-  bool failed = false;
+  std::string failed;  // the warning line of a point that failed ("" for a summary)
 };
 
 int run(const SweepOptions& o) {
@@ -56,8 +56,7 @@ int run(const SweepOptions& o) {
     h += io::summary_csv_header();
     out.write(h);
   }
-  std::size_t failed = 0;
-  Warnings warnings;
+  Warnings warnings("grid points");
   warnings.settings(varier.base());
   Progress progress(total);
   auto produce = [&](Point& p) {
@@ -70,19 +69,24 @@ int run(const SweepOptions& o) {
     thread_local io::Scenario scratch;
     grid.point(p.index, values);
     r.text.clear();
+    thread_local std::string error;
     Summary sum;
-    r.failed = !summarize_point(r.text, varier, o.input, values, p.index, csv, &sum, scratch);
-    if (!r.failed) warnings.result(scratch, sum);
+    r.failed.clear();
+    if (summarize_point(r.text, varier, o.input, values, p.index, csv, &sum, scratch, error)) {
+      warnings.result(scratch, sum);
+    } else {
+      r.failed = fmt::format("grid point {} ({}): {}", p.index, describe_values(paths, values), error);
+    }
   };
-  auto consume = [&](Row& r) {
-    failed += r.failed;
+  auto consume = [&](Row& r) {  // in grid order, so the lines shown are the first failures
+    if (!r.failed.empty()) warnings.failed(r.failed);
     progress.tick();
     out.write(r.text);
   };
   ordered_parallel<Point, Row>(resolve_jobs(o.jobs), produce, work, consume);
   progress.finish();
   out.commit();
-  return warnings.exit_code(failed);
+  return warnings.exit_code();
 }
 
 }  // namespace

@@ -68,6 +68,7 @@ Warnings::~Warnings() {
   if (unreached_ > kShown) {
     std::fprintf(stderr, "traj: warning: %zu more runs that never reach the target plane\n", unreached_ - kShown);
   }
+  if (failed_ > kShown) std::fprintf(stderr, "traj: warning: %zu more failed %s\n", failed_ - kShown, items_.c_str());
 }
 
 void Warnings::line(std::size_t& count, const std::string& text) {
@@ -105,9 +106,11 @@ std::size_t Warnings::incomplete() const {
   return incomplete_;
 }
 
+void Warnings::failed(const std::string& text) { line(failed_, text); }
+
 int Warnings::exit_code(std::size_t failed) const {
-  if (failed > 0) return kSomeFailed;
   const std::lock_guard<std::mutex> lock(m_);
+  if (failed > 0 || failed_ > 0) return kSomeFailed;
   if (incomplete_ > 0) return kIncomplete;
   return unreached_ > 0 ? kNoSolution : kOk;
 }

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -17,12 +18,15 @@ enum ExitCode : int { kOk = 0, kInternal = 1, kInvalidInput = 2, kIoError = 3, k
                      kNoSolution = 6 };
 
 // Warning lines on stderr: settings that cannot act (Scenario::warnings),
-// runs that ended before the answer (io::incomplete_reason) and runs whose
-// target plane is never reached (io::unreached_reason), one line each, the
-// first kShown of each kind and then a count. Thread-safe.
+// runs that ended before the answer (io::incomplete_reason), runs whose
+// target plane is never reached (io::unreached_reason) and items of a sweep
+// or Monte Carlo run that failed (failed()), one line each, the first kShown
+// of each kind and then a count. Thread-safe.
 class Warnings {
  public:
   static constexpr std::size_t kShown = 10;
+  // `items` names what failed() counts in the closing count ("samples": "3 more failed samples").
+  explicit Warnings(std::string items = "entries") : items_(std::move(items)) {}
   ~Warnings();  // prints the counts of lines not shown
   void settings(const io::Scenario& s);
   // Returns true when the run has no answer: incomplete, or the target plane is never reached
@@ -31,14 +35,18 @@ class Warnings {
   // Another reason the answer is incomplete (a range table short of --to): counted and reported.
   void incomplete(const io::Scenario& s, const std::string& why);
   std::size_t incomplete() const;
-  // 4 when some entries failed, else 5 when some runs were incomplete, else 6
-  // when some never reached the target plane, else 0.
-  int exit_code(std::size_t failed) const;
+  // An item with no result (an invalid grid point or Monte Carlo draw): `text`
+  // says which and why ("sample 3 (launch.angle=91.2): ..."). Counted and reported.
+  void failed(const std::string& text);
+  // 4 when some entries failed (`failed`, or failed() was called), else 5 when
+  // some runs were incomplete, else 6 when some never reached the target plane, else 0.
+  int exit_code(std::size_t failed = 0) const;
 
  private:
   void line(std::size_t& count, const std::string& text);
   mutable std::mutex m_;
-  std::size_t settings_ = 0, incomplete_ = 0, unreached_ = 0;
+  std::string items_;
+  std::size_t settings_ = 0, incomplete_ = 0, unreached_ = 0, failed_ = 0;
 };
 
 // --shard K/M (sweep, montecarlo): this process computes the K-th of M

@@ -175,9 +175,20 @@ void append_value_fields(std::string& out, const std::vector<double>& values) {
   }
 }
 
+std::string describe_values(const std::vector<std::string>& paths, const std::vector<double>& values) {
+  std::string out;
+  for (std::size_t i = 0; i < paths.size() && i < values.size(); ++i) {
+    if (i > 0) out += ", ";
+    out += paths[i];
+    out += '=';
+    io::append_number(out, values[i], "");
+  }
+  return out;
+}
+
 bool summarize_point(std::string& out, const io::Varier& v, const ScenarioInput& in, const std::vector<double>& values,
-                     std::size_t index, bool csv, Summary* sum_out, io::Scenario& s) {
-  std::string error;
+                     std::size_t index, bool csv, Summary* sum_out, io::Scenario& s, std::string& error) {
+  error.clear();
   try {
     v.apply(values, s);
   } catch (const io::InputError& e) {

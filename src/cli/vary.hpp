@@ -43,10 +43,12 @@ io::Varier load_varier(const std::string& path, const ScenarioInput& in, const s
 // "launch.angle,wind.2," (each path a CSV column, then the summary header's).
 void append_value_header(std::string& out, const std::vector<std::string>& paths);
 void append_value_fields(std::string& out, const std::vector<double>& values);
+// "launch.angle=91.2, wind.speed=-0.5": the varied values of a point or sample, for its warning line.
+std::string describe_values(const std::vector<std::string>& paths, const std::vector<double>& values);
 
 // Runs and formats one varied point: a summary row/line or an error record.
-// Returns false when the point is invalid (the record says why).
+// Returns false when the point is invalid (the record says why, and so does `error`).
 bool summarize_point(std::string& out, const io::Varier& v, const ScenarioInput& in, const std::vector<double>& values,
-                     std::size_t index, bool csv, Summary* sum_out, io::Scenario& scratch);
+                     std::size_t index, bool csv, Summary* sum_out, io::Scenario& scratch, std::string& error);
 
 }  // namespace traj::cli
