@@ -60,9 +60,16 @@ class SpreadAccumulator {
 // Percentile q in [0, 1] of ascending, non-empty `sorted`, interpolating linearly between ranks.
 double percentile(const std::vector<double>& sorted, double q);
 
-// Covariance ellipse of points (a_i, b_i): the 1-sigma semi-axes and the angle
-// of the major axis from +a toward +b. NaN for fewer than 2 points.
+// The scale from the 1-sigma ellipse to the one holding 95 % of a bivariate
+// normal: the Mahalanobis radius k with 1 - exp(-k^2 / 2) = 0.95, k = sqrt(-2 ln 0.05)
+// (the chi-square quantile with 2 degrees of freedom; not the 1-D 1.96).
+inline constexpr double kEllipse95 = 2.4477468306808161;
+
+// Covariance ellipse of points (a_i, b_i): its centre (the mean point), the
+// 1-sigma semi-axes and the angle of the major axis from +a toward +b. The
+// centre is NaN for no point, the rest for fewer than 2.
 struct Ellipse {
+  double mean_a = kUndefined, mean_b = kUndefined;  // the centre
   double cov_aa = kUndefined, cov_bb = kUndefined, cov_ab = kUndefined;
   double major = kUndefined, minor = kUndefined;  // 1-sigma semi-axes, same unit as the points
   double angle = kUndefined;                      // rad, in (-pi/2, pi/2]

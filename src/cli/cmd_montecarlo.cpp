@@ -131,10 +131,14 @@ class McStatistics {
       j.field("p05", sp.p05).field("p50", sp.p50).field("p95", sp.p95).field("max", sp.max);
       j.end_object();
     }
+    // The impact points' ellipse (a rocket's landing ellipse): centre, covariance, 1-sigma
+    // semi-axes and the 95 % ellipse of a bivariate normal with that covariance.
     const Ellipse e = dispersion_.ellipse();
     j.key("dispersion").begin_object();
+    j.field("count", dispersion_.count()).field("mean_x", e.mean_a).field("mean_z", e.mean_b);
     j.field("cov_xx", e.cov_aa).field("cov_zz", e.cov_bb).field("cov_xz", e.cov_ab);
     j.field("major", e.major).field("minor", e.minor).field("angle_deg", e.angle * 180.0 / std::numbers::pi);
+    j.field("major_95", kEllipse95 * e.major).field("minor_95", kEllipse95 * e.minor);
     j.end_object();
   }
 

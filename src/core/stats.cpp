@@ -73,6 +73,9 @@ void DispersionAccumulator::add(double a, double b) {
 
 Ellipse DispersionAccumulator::ellipse() const {
   Ellipse e;
+  if (n_ == 0) return e;
+  e.mean_a = ka_ + ma_;
+  e.mean_b = kb_ + mb_;
   if (n_ < 2) return e;
   const double d = static_cast<double>(n_ - 1);
   e.cov_aa = saa_ / d;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "traj/random.hpp"
@@ -118,6 +119,43 @@ TEST(StatsTest, EllipseOfCorrelatedPoints) {
   const Ellipse f = box.ellipse();
   EXPECT_NEAR(f.angle, 0.0, kExact);
   EXPECT_NEAR(f.major / f.minor, 3.0, kExact);
+}
+
+TEST(StatsTest, EllipseCentreIsTheMeanPoint) {
+  DispersionAccumulator d;
+  EXPECT_TRUE(std::isnan(d.ellipse().mean_a));
+  d.add(1e6 + 2.0, -40.0);
+  EXPECT_EQ(d.ellipse().mean_a, 1e6 + 2.0);  // one point: a centre, no covariance
+  EXPECT_TRUE(std::isnan(d.ellipse().cov_aa));
+  for (double a : {1e6 + 4.0, 1e6 + 9.0}) d.add(a, -40.0 + a - 1e6);
+  EXPECT_NEAR(d.ellipse().mean_a, 1e6 + 5.0, 1e6 * kExact);
+  EXPECT_NEAR(d.ellipse().mean_b, -40.0 + 13.0 / 3.0, kExact * 40);
+}
+
+TEST(StatsTest, NinetyFivePercentEllipseScale) {
+  // A bivariate normal's Mahalanobis radius r has P(r <= k) = 1 - exp(-k^2 / 2).
+  EXPECT_NEAR(1.0 - std::exp(-kEllipse95 * kEllipse95 / 2.0), 0.95, 1e-15);
+  // And it holds 95 % of normal draws (1e5 pairs, an axis ratio of 3 at 30 deg).
+  constexpr double kFractionTol = 0.003;  // ~4 binomial sigmas at n = 1e5
+  const double c = std::cos(0.5236), s = std::sin(0.5236);
+  DispersionAccumulator d;
+  std::vector<std::pair<double, double>> pts;
+  for (int i = 0; i < 100000; ++i) {
+    const double u = 3.0 * counter_normal(4, i, 0), v = counter_normal(4, i, 1);
+    pts.emplace_back(c * u - s * v, s * u + c * v);
+    d.add(pts.back().first, pts.back().second);
+  }
+  const Ellipse e = d.ellipse();
+  EXPECT_NEAR(e.angle, 0.5236, 0.01);
+  int inside = 0;
+  for (const auto& [a, b] : pts) {
+    const double da = a - e.mean_a, db = b - e.mean_b;
+    const double along = da * std::cos(e.angle) + db * std::sin(e.angle);
+    const double across = -da * std::sin(e.angle) + db * std::cos(e.angle);
+    const double ka = along / (kEllipse95 * e.major), kb = across / (kEllipse95 * e.minor);
+    inside += ka * ka + kb * kb <= 1.0;
+  }
+  EXPECT_NEAR(inside / 1e5, 0.95, kFractionTol);
 }
 
 }  // namespace
