@@ -24,15 +24,15 @@ void DragForce::apply(const ForceInputs& in, ForceSum& sum, Diagnostics* diag) c
   // Quadratic drag -1/2 rho |v| v A Cd: magnitude 1/2 rho v^2 A Cd against the relative velocity.
   switch (kind_) {
     case Kind::linear:
-      sum.force -= k_ * in.v_rel;
+      sum.drag -= k_ * in.v_rel;
       return;
     case Kind::constant_cd:
-      sum.force -= (in.air.density * in.speed_rel * k_) * in.v_rel;
+      sum.drag -= (in.air.density * in.speed_rel * k_) * in.v_rel;
       break;
     case Kind::cd_of_flow: {
       const double re = reynolds(in.speed_rel, diameter_, in.air.kinematic_viscosity());
       const double cd = cd_at(std::get<QuadraticDrag>(def_.model).cd, re, in.speed_rel / in.air.speed_of_sound);
-      sum.force -= (in.air.density * in.speed_rel * half_area_ * cd) * in.v_rel;
+      sum.drag -= (in.air.density * in.speed_rel * half_area_ * cd) * in.v_rel;
       if (diag) {
         diag->reynolds = re;
         diag->cd = cd;
@@ -51,7 +51,8 @@ System::System(const Problem& p)
       atmosphere_(p.atmosphere),
       constant_air_(p.atmosphere.model == AtmosphereModel::constant),
       wind_(p.wind),
-      wind_varies_(p.wind.varies()) {
+      wind_varies_(p.wind.varies()),
+      cd_scale_(p.drag ? p.drag->cd_scale : 1.0) {
   // A device replacing the body drag takes the body's drag model with it (below).
   const bool replaced = std::any_of(p.recovery.begin(), p.recovery.end(),
                                     [](const RecoveryDevice& d) { return d.replaces_body_drag; }) &&
@@ -95,11 +96,11 @@ System::System(const Problem& p)
       !wind_varies_ && !p.has_coriolis()) {
     if (const auto* lin = std::get_if<LinearDrag>(&p.drag->model)) {
       fast_ = Fast::drag;
-      lin_ = lin->k;
+      lin_ = lin->k * cd_scale_;
     } else if (const auto* q = std::get_if<QuadraticDrag>(&p.drag->model)) {
       if (const auto* c = std::get_if<ConstantCd>(&q->cd)) {
         fast_ = Fast::drag;
-        quad_ = 0.5 * atmosphere_.constant.density * p.body.area * c->cd;
+        quad_ = 0.5 * atmosphere_.constant.density * p.body.area * c->cd * cd_scale_;
       }
     }
     if (fast_ == Fast::drag && cl) {
@@ -162,14 +163,17 @@ StateVec System::eval(double t, const StateVec& x, Diagnostics* diag, bool left)
   for (const ForceModel& f : forces_) {
     std::visit([&](const auto& model) { model.apply(in, sum, diag); }, f);
   }
+  // The one place DragDef::cd_scale acts: on the body's drag of whichever model.
+  const Vec3 force = sum.force + cd_scale_ * sum.drag;
+  if (diag) diag->cd *= cd_scale_;
   const double inv_m = 1.0 / in.mass;
   StateVec dx;
   dx[0] = in.v[0];
   dx[1] = in.v[1];
   dx[2] = in.v[2];
-  dx[3] = sum.force[0] * inv_m + sum.acceleration[0];
-  dx[4] = sum.force[1] * inv_m + sum.acceleration[1] - gravity_;
-  dx[5] = sum.force[2] * inv_m + sum.acceleration[2];
+  dx[3] = force[0] * inv_m + sum.acceleration[0];
+  dx[4] = force[1] * inv_m + sum.acceleration[1] - gravity_;
+  dx[5] = force[2] * inv_m + sum.acceleration[2];
   dx[6] = sum.mass_rate;
   dx[7] = 0.0;
   if (guide_) {

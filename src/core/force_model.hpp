@@ -104,6 +104,7 @@ class System {
   bool constant_air_;
   WindDef wind_;
   bool wind_varies_;  // layers or segments: the wind depends on the position
+  double cd_scale_;   // DragDef::cd_scale (1 without drag)
   std::vector<ForceModel> forces_;
   std::vector<double> breakpoints_;
   std::optional<LaunchGuide> guide_;

@@ -33,11 +33,12 @@ double lowest_root(Excess excess, double fallback, double start = 1e-9) {
 
 double terminal_velocity(const TerminalInput& in) {
   const double weight = in.mass * in.gravity;
-  if (const auto* lin = std::get_if<LinearDrag>(&in.drag.model)) return weight / lin->k;
+  const double scale = in.drag.cd_scale;  // the force model's: it multiplies every drag force
+  if (const auto* lin = std::get_if<LinearDrag>(&in.drag.model)) return weight / (lin->k * scale);
   const double c = in.air.speed_of_sound;
   if (const auto* sd = std::get_if<StandardDrag>(&in.drag.model)) {
     // Deceleration rho v^2 C_D,std(M) pi / (8 BC) against g (per unit mass).
-    const double k = in.air.density * std::numbers::pi / (8.0 * sd->bc);
+    const double k = scale * in.air.density * std::numbers::pi / (8.0 * sd->bc);
     auto excess = [&](double v) { return k * v * v * sd->cd.at_x(v / c) - in.gravity; };
     // C_D,std never exceeds the table's largest value (the monotone cubic does not overshoot):
     // below sqrt(g / (k C_D,max)) the drag is short of the weight, so the scan starts there.
@@ -45,7 +46,7 @@ double terminal_velocity(const TerminalInput& in) {
     return lowest_root(excess, std::sqrt(in.gravity / (k * sd->cd.cd.back())), std::sqrt(in.gravity / (k * cd_max)));
   }
   const auto& cd = std::get<QuadraticDrag>(in.drag.model).cd;
-  const double q = 0.5 * in.air.density * in.area;
+  const double q = 0.5 * in.air.density * in.area * scale;
   if (cd_is_constant(cd)) return std::sqrt(weight / (q * cd_at(cd, 0.0, 0.0)));
   const double nu = in.air.kinematic_viscosity();
   auto excess = [&](double v) { return q * v * v * cd_at(cd, reynolds(v, in.diameter, nu), v / c) - weight; };

@@ -194,6 +194,12 @@ DragDef derive_drag(const Checker& c, const DragValues& d) {
     }
     def.model = std::move(sd);
   }
+  if (d.cd_scale) {
+    if (d.linear) c.fail("drag.cd_scale", "scales a C_D, and drag.linear has none (vary drag.linear itself)");
+    c.positive("drag.cd_scale", *d.cd_scale, Dim::none);
+    if (!std::isfinite(*d.cd_scale)) c.fail("drag.cd_scale", "must be finite");
+    def.cd_scale = *d.cd_scale;
+  }
   return def;
 }
 

@@ -68,6 +68,7 @@ const Scalar kScalars[] = {
     TRAJ_SCALAR("drag.linear", Dim::mass_rate, drag, linear),
     TRAJ_SCALAR("drag.bc", Dim::areal_density, drag, bc),
     TRAJ_SCALAR("drag.form_factor", Dim::none, drag, form_factor),
+    TRAJ_SCALAR("drag.cd_scale", Dim::none, drag, cd_scale),
     TRAJ_SCALAR("atmosphere.density", Dim::density, atmosphere, density),
     TRAJ_SCALAR("atmosphere.viscosity", Dim::dynamic_viscosity, atmosphere, viscosity),
     TRAJ_SCALAR("atmosphere.kinematic_viscosity", Dim::kinematic_viscosity, atmosphere, kinematic_viscosity),

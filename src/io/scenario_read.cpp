@@ -84,12 +84,13 @@ void read_launch(const Reader& root, LaunchValues& l) {
 void read_drag(const Reader& root, DragValues& d, const SourceInfo& src) {
   if (!root.has("drag")) return;
   const Reader r = root.object("drag");
-  r.allow({"linear", "cd", "cd_table", "model", "bc", "form_factor"});
+  r.allow({"linear", "cd", "cd_table", "model", "bc", "form_factor", "cd_scale"});
   d.present = true;
   d.linear = r.opt_quantity("linear", Dim::mass_rate);
   d.model = r.opt_string("model");
   d.bc = r.opt_quantity("bc", Dim::areal_density);
   d.form_factor = r.opt_quantity("form_factor", Dim::none);
+  d.cd_scale = r.opt_quantity("cd_scale", Dim::none);
   if (r.has("cd")) {
     const json& v = r.at("cd");
     if (!v.is_string()) {

@@ -59,6 +59,7 @@ struct DragValues {
   std::optional<std::string> model;          // a standard drag function, as written ("G7")
   OptD bc;                                   // kg/m^2, ballistic coefficient
   OptD form_factor;                          // dimensionless, i = C_D / C_D,std
+  OptD cd_scale;                             // dimensionless, multiplies the body's C_D
 };
 
 struct AtmosphereValues {

@@ -212,6 +212,10 @@ double parse_quantity(std::string_view text, Dim d, UnitSystem system, std::stri
   if (d == Dim::fraction) {
     throw InputError(fmt::format("{}: expected a fraction (0.5) or a percentage (\"50 %\"), got \"{}\"", path, text));
   }
+  if (other && d == Dim::none) {
+    throw InputError(fmt::format("{}: unit \"{}\" is {}, expected a bare number (dimensionless)", path, unit,
+                                 with_article(dim_name(other->dim))));
+  }
   if (other) {
     throw InputError(fmt::format("{}: unit \"{}\" is {}, expected {} (e.g. {})", path, unit,
                                  with_article(dim_name(other->dim)), with_article(dim_name(d)),

@@ -102,6 +102,53 @@ json summary(std::vector<std::string> args) {
   return r.rc == 0 ? json::parse(r.out) : json::object();
 }
 
+double rel(double a, double b) { return std::fabs(a - b) / std::fabs(b); }
+
+TEST(CdScaleTest, ScalesTheCdOfEveryModel) {
+  // Relative: the same drag written two ways. Rounding differs in the last bit, so the
+  // adaptive steps (rtol 1e-10) and the rifle's zero (solved to 1e-6 m) differ: ~2e-8 seen.
+  constexpr double kSameFlight = 1e-7;
+  // A constant C_D: 0.5 x 1.1 is C_D 0.55 (the terminal speed falls as 1/sqrt(1.1)).
+  const json a = summary({rocket(), "--set", "drag.cd_scale=1.1"});
+  const json b = summary({rocket(), "--set", "drag.cd=0.55"});
+  EXPECT_LE(rel(a["apex"]["height"], b["apex"]["height"]), kSameFlight);
+  EXPECT_LE(rel(a["terminal_velocity"], b["terminal_velocity"]), kSameFlight);
+  const json nominal = summary({rocket()});
+  EXPECT_LE(rel(a["terminal_velocity"], nominal["terminal_velocity"].get<double>() / std::sqrt(1.1)), kSameFlight);
+  // A standard drag function: C_D x 1.25 is the ballistic coefficient / 1.25 (the zero solved again).
+  const std::string rifle = source_path("scenarios/rifle_308_g1.json");
+  const json g = summary({rifle, "--set", "drag.cd_scale=1.25"});
+  const json h = summary({rifle, "--set", "drag.bc=0.3696"});
+  EXPECT_LE(rel(g["range"], h["range"]), kSameFlight);
+  EXPECT_LE(rel(g["impact"]["speed"], h["impact"]["speed"]), kSameFlight);
+  // A C_D(Mach) table: x 1.2 is the table with every C_D x 1.2 (the monotone cubic scales with it).
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "traj_cd_scale";
+  std::filesystem::create_directories(dir);
+  std::ifstream in(source_path("data/hpr_98mm_mach_cd.csv"));
+  std::ofstream out(dir / "scaled.csv");
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t comma = line.find(',');
+    if (line.empty() || line[0] == '#' || line.rfind("mach", 0) == 0) {
+      out << line << '\n';
+    } else {
+      out << line.substr(0, comma) << ',' << 1.2 * std::stod(line.substr(comma + 1)) << '\n';
+    }
+  }
+  out.close();
+  const std::string hpr = source_path("scenarios/dual_deploy_m1670.json");
+  const json m = summary({hpr, "--set", "drag.cd_scale=1.2"});
+  const json n = summary({hpr, "--set", "drag.cd_table=" + (dir / "scaled.csv").string()});
+  EXPECT_LE(rel(m["apex"]["height"], n["apex"]["height"]), kSameFlight);
+  EXPECT_LT(m["apex"]["height"].get<double>(), summary({hpr})["apex"]["height"].get<double>() - 100.0);  // m
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CdScaleTest, MonteCarloSpreadsTheApogee) {
+  const RunResult r = run_traj({"montecarlo", rocket(), "--samples", "50", "--vary-normal", "drag.cd_scale=1,0.1"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_GT(json::parse(r.out)["apex"]["stddev"].get<double>(), 1.0);  // m: 10 % on C_D moves the apogee
+}
+
 // The dual-deploy flight: the drogue opens at the apogee, the main at 150 m on the way
 // down, and the rocket lands at the terminal speed under both canopies (the drogue stays on
 // its shock cord; it replaced the tumbling body's drag when it opened).

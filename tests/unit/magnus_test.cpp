@@ -51,7 +51,7 @@ ForceInputs flow(Vec3 v_rel, double rho = 1.225, double t = 0.0) {
 Vec3 force(const Problem& p, const ForceInputs& in, Diagnostics* d = nullptr) {
   ForceSum sum;
   MagnusForce(p).apply(in, sum, d);
-  return sum.force;
+  return sum.force + sum.drag;  // the model's own C_D adds to the drag (scaled by drag.cd_scale in the System)
 }
 
 TEST(MagnusTest, KuttaSphereMatchesBookFormula) {

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include "force_model.hpp"
 
@@ -71,6 +73,72 @@ TEST(SystemTest, ConstantCdDragFormula) {
     EXPECT_NEAR(f[3 + i], a[i], kRelTol * a.norm());
   }
   EXPECT_EQ(f[6], 0.0);
+}
+
+// drag.cd_scale acts once, on the sum of the body's drag: every model's drag
+// force (and its reported C_D) is s times the unscaled one, the recovery
+// devices' drag is not scaled.
+TEST(SystemTest, CdScaleMultipliesEveryModelsBodyDrag) {
+  constexpr double kScale = 1.3;
+  TableCd mach;
+  mach.variable = CdVariable::mach;
+  mach.x = {0.0, 0.5, 1.0, 2.0};
+  mach.cd = {0.30, 0.32, 0.55, 0.40};
+  mach.prepare();
+  TableCd re = mach;
+  re.variable = CdVariable::re;
+  re.x = {3.0, 4.0, 5.0, 6.0};
+  re.prepare();
+  StandardDrag g;
+  g.cd = mach;
+  g.bc = 120.0;
+  g.form_factor = 1.1;
+  const Vec3 v(70, 15, 0);
+  std::vector<std::pair<const char*, Problem>> cases;
+  for (const auto& [name, drag] : {std::pair{"constant (fast path)", DragDef{QuadraticDrag{ConstantCd{0.25}}}},
+                                   {"smooth sphere", DragDef{QuadraticDrag{SmoothSphereCd{}}}},
+                                   {"Mach table", DragDef{QuadraticDrag{mach}}},
+                                   {"Re table", DragDef{QuadraticDrag{re}}},
+                                   {"standard drag", DragDef{g}}}) {
+    cases.emplace_back(name, plain(drag));
+  }
+  Problem nathan = plain(DragDef{QuadraticDrag{ConstantCd{0.25}}});
+  SpinDef spin;
+  spin.rate = 200.0;
+  spin.axis = (v - nathan.wind.velocity).normalized();  // along the flow: no lift, the model's C_D only
+  spin.model = NathanLift{};
+  nathan.spin = spin;
+  cases.emplace_back("spin model's own C_D", nathan);
+  Problem replaced = plain(DragDef{QuadraticDrag{mach}});
+  RecoveryDevice chute;
+  chute.kind = DeployKind::time;
+  chute.time = 10.0;  // not yet: the body's drag, inside the recovery force
+  chute.cd_area = 0.5;
+  chute.replaces_body_drag = true;
+  replaced.recovery.push_back(chute);
+  cases.emplace_back("body drag a device will replace", replaced);
+  for (auto& [name, p] : cases) {
+    SCOPED_TRACE(name);
+    const StateVec x = make_state(Vec3(0, 0, 0), v, p.body.mass);
+    const StateVec f1 = System(p)(0.0, x);
+    const double cd1 = System(p).diagnostics(0.0, x).cd;
+    p.drag->cd_scale = kScale;
+    const StateVec fs = System(p)(0.0, x);
+    for (int i = 3; i < 6; ++i) {
+      const double g_i = i == 4 ? -p.gravity : 0.0;
+      EXPECT_NEAR(fs[i] - g_i, kScale * (f1[i] - g_i), kRelTol * 10 * std::fabs(f1[i] - g_i)) << i;
+    }
+    EXPECT_GT(cd1, 0.0);
+    EXPECT_NEAR(System(p).diagnostics(0.0, x).cd, kScale * cd1, kRelTol * cd1);
+  }
+  // A deployed device replacing the body's drag: its drag alone, the same at any scale.
+  replaced.recovery[0].time = 0.0;
+  const StateVec x = make_state(Vec3(0, 0, 0), v, replaced.body.mass);
+  replaced.drag->cd_scale = 1.0;
+  const StateVec f1 = System(replaced)(1.0, x);
+  replaced.drag->cd_scale = kScale;
+  const StateVec fs = System(replaced)(1.0, x);
+  for (int i = 3; i < 6; ++i) EXPECT_NEAR(fs[i], f1[i], kRelTol * (1.0 + std::fabs(f1[i]))) << i;
 }
 
 }  // namespace

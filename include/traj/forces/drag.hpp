@@ -72,6 +72,14 @@ struct StandardDrag {
 
 struct DragDef {
   std::variant<LinearDrag, QuadraticDrag, StandardDrag> model;
+  // Multiplies the body's C_D whatever the model gives it (constant, C_D(Re),
+  // C_D(Mach), a standard drag function: there it divides the BC; a spin
+  // model's own C_D), for an uncertain C_D. > 0. Not the recovery devices'
+  // (theirs is their own cd); linear drag has no C_D (the scenario refuses it).
+  // It acts in one place: the force model scales the sum of the drag forces
+  // (System::eval_general; its plain-drag fast path and the terminal speed are
+  // the same formula in closed form).
+  double cd_scale = 1.0;
 };
 
 }  // namespace traj

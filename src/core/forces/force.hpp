@@ -21,6 +21,7 @@ struct ForceInputs {
 // What the models add up to.
 struct ForceSum {
   Vec3 force = Vec3::Zero();  // N
+  Vec3 drag = Vec3::Zero();   // N, the body's drag (any model): scaled by DragDef::cd_scale once summed
   Vec3 acceleration = Vec3::Zero();  // m/s^2, independent of the mass (Coriolis)
   double mass_rate = 0.0;     // kg/s, dm/dt
 };

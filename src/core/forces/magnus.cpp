@@ -127,7 +127,7 @@ void MagnusForce::apply(const ForceInputs& in, ForceSum& sum, Diagnostics* diag)
   }
   if (owns_drag) {
     const double cd = spin_drag_coefficient(spin.model, s, omega);
-    sum.force -= (0.5 * rho * v * area * cd) * in.v_rel;
+    sum.drag -= (0.5 * rho * v * area * cd) * in.v_rel;
     if (diag) {
       diag->reynolds = reynolds(v, 2.0 * radius, in.air.kinematic_viscosity());
       diag->cd = cd;

@@ -25,7 +25,7 @@ void RecoveryForce::apply(const ForceInputs& in, ForceSum& sum, Diagnostics* dia
   if (body_) {
     ForceSum b;
     body_->apply(in, b, diag);
-    sum.force += body_left * b.force;
+    sum.drag += body_left * b.drag;
   }
   if (cd_area > 0.0) sum.force -= (0.5 * in.air.density * in.speed_rel * cd_area) * in.v_rel;
 }

@@ -26,7 +26,7 @@ class StandardDragForce {
   void apply(const ForceInputs& in, ForceSum& sum, Diagnostics* diag) const {
     const double cd = cd_std_.at_x(in.speed_rel / in.air.speed_of_sound);
     // F = m a along -v_rel: the deceleration does not depend on the mass (a BC's convention).
-    sum.force -= (in.mass * k_ * in.air.density * in.speed_rel * cd) * in.v_rel;
+    sum.drag -= (in.mass * k_ * in.air.density * in.speed_rel * cd) * in.v_rel;
     if (diag) {
       diag->cd = form_factor_ * cd;  // the body's own C_D on its frontal area (0 when i is unknown)
       diag->reynolds = diameter_ > 0.0 ? reynolds(in.speed_rel, diameter_, in.air.kinematic_viscosity()) : 0.0;
