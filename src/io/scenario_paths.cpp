@@ -94,6 +94,7 @@ const Scalar kScalars[] = {
     TRAJ_SCALAR("rocket.burn_time", Dim::time, rocket, burn_time),
     TRAJ_SCALAR("rocket.rail_length", Dim::length, rocket, rail_length),
     TRAJ_SCALAR("rocket.delay", Dim::time, rocket, delay),
+    TRAJ_SCALAR("rocket.thrust_scale", Dim::none, rocket, thrust_scale),
     TRAJ_SCALAR("mass_rate.rate", Dim::mass_rate, mass_rate, rate),
     TRAJ_SCALAR("mass_rate.min_mass", Dim::mass, mass_rate, min_mass),
     TRAJ_SCALAR("mass_rate.max_mass", Dim::mass, mass_rate, max_mass),

@@ -204,7 +204,7 @@ void read_rocket(const Reader& root, RocketValues& k, const SourceInfo& src) {
   if (!root.has("rocket")) return;
   const Reader r = root.object("rocket");
   r.allow({"motor", "initial_mass", "propellant_mass", "burn_rate", "exhaust_velocity", "isp", "burn_time",
-           "rail_length", "wait_for_liftoff", "delay"});
+           "rail_length", "wait_for_liftoff", "delay", "thrust_scale"});
   k.present = true;
   if (r.has("motor")) {
     k.motor_path = r.string("motor");
@@ -225,6 +225,7 @@ void read_rocket(const Reader& root, RocketValues& k, const SourceInfo& src) {
   k.rail_length = r.opt_quantity("rail_length", Dim::length);
   k.wait_for_liftoff = opt_bool(r, "wait_for_liftoff");
   k.delay = r.opt_quantity("delay", Dim::time);
+  k.thrust_scale = r.opt_quantity("thrust_scale", Dim::none);
 }
 
 // "deploy": "apogee" | "ejection" | {"event": "apogee" | "ejection"} | {"altitude": h} | {"time": t},

@@ -2,6 +2,8 @@
 // "Rockets and variable mass").
 #include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -101,12 +103,33 @@ RocketDef constant_burn(const Checker& c, const ScenarioValues& v, Problem& p) {
   return def;
 }
 
+// rocket.thrust_scale s: the thrust times s at every instant of the same burn,
+// the propellant unchanged, so the total impulse (and the effective exhaust
+// speed I / m_prop) is s times the motor's: a motor that delivers more or
+// less than its nominal impulse on the same load and burn time.
+void scale_thrust(const Checker& c, const OptD& scale, RocketDef& def) {
+  if (!scale) return;
+  const double s = *scale;
+  c.positive("rocket.thrust_scale", s, Dim::none);
+  if (auto* cb = std::get_if<ConstantBurn>(&def.motor)) {
+    cb->exhaust_velocity *= s;
+    if (!std::isfinite(cb->thrust())) c.fail("rocket.thrust_scale", "makes the thrust not finite");
+    return;
+  }
+  ThrustCurve& curve = std::get<ThrustCurve>(def.motor);
+  std::vector<double> thrust = curve.thrust;
+  for (double& f : thrust) f *= s;
+  curve = make_thrust_curve(curve.time, std::move(thrust), curve.propellant_mass);
+  if (!std::isfinite(curve.total_impulse())) c.fail("rocket.thrust_scale", "makes the total impulse not finite");
+}
+
 }  // namespace
 
 void derive_rocket(const Checker& c, const ScenarioValues& v, Problem& p) {
   if (!v.rocket.present) return;
   if (v.mass_rate.present) c.fail("mass_rate", "not used with rocket (a rocket's mass change is its burn)");
   RocketDef def = !v.rocket.motor_path.empty() ? motor_rocket(c, v, p) : constant_burn(c, v, p);
+  scale_thrust(c, v.rocket.thrust_scale, def);
   def.rail_length = v.rocket.rail_length.value_or(kDefaultRailLength);
   c.non_negative("rocket.rail_length", def.rail_length, Dim::length);
   if (def.rail_length == 0.0 && std::fabs(p.launch.direction.y()) < 1.0) {

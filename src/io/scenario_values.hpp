@@ -142,6 +142,7 @@ struct RocketValues {
   OptD rail_length;        // m
   std::optional<bool> wait_for_liftoff;
   OptD delay;              // s, ejection after burnout
+  OptD thrust_scale;       // dimensionless, multiplies the thrust (and so the total impulse)
 };
 
 struct RecoveryValues {

@@ -149,6 +149,44 @@ TEST(CdScaleTest, MonteCarloSpreadsTheApogee) {
   EXPECT_GT(json::parse(r.out)["apex"]["stddev"].get<double>(), 1.0);  // m: 10 % on C_D moves the apogee
 }
 
+TEST(ThrustScaleTest, ScalesTheImpulseOnTheSameBurnAndLoad) {
+  constexpr double kImpulseRel = 1e-12;  // the curve's points times the scale, integrated again
+  const json nominal = summary({rocket()});
+  const json more = summary({rocket(), "--set", "rocket.thrust_scale=1.1"});
+  EXPECT_LE(rel(more["total_impulse"], 1.1 * nominal["total_impulse"].get<double>()), kImpulseRel);
+  EXPECT_EQ(more["burnout"]["time"], nominal["burnout"]["time"]);          // the same burn time
+  EXPECT_EQ(more["propellant_mass"], nominal["propellant_mass"]);          // the same load
+  EXPECT_LE(rel(more["burnout"]["mass"], nominal["burnout"]["mass"]), 1e-14);  // so the same dry mass
+  EXPECT_GT(more["apex"]["height"].get<double>(), nominal["apex"]["height"].get<double>() + 10.0);  // m
+  EXPECT_EQ(summary({rocket(), "--set", "rocket.thrust_scale=1"}).dump(), nominal.dump());
+  // A constant burn: the exhaust speed times the scale (burn rate and propellant as given).
+  constexpr double kSameFlight = 1e-9;  // relative: 2000 x 1.1 and 2200 differ in the last bit
+  const std::string burn = source_path("scenarios/rocket_constant_burn.json");
+  const json a = summary({burn, "--set", "rocket.thrust_scale=1.1"});
+  const json b = summary({burn, "--set", "rocket.exhaust_velocity=2200"});
+  EXPECT_LE(rel(a["apex"]["height"], b["apex"]["height"]), kSameFlight);
+  EXPECT_LE(rel(a["total_impulse"], b["total_impulse"]), kImpulseRel);
+}
+
+TEST(ThrustScaleTest, MonteCarloSpreadsTheApogeeAroundTheNominal) {
+  // 5 % on the impulse: the apogee spreads (by about 5 % of it) and its mean stays at the
+  // nominal apogee within the sampling error (the response's curvature shifts it ~0.3 m).
+  constexpr std::size_t kSamples = 400;
+  constexpr double kMeanSigmas = 4.0;  // |mean - nominal| < 4 standard errors
+  const RunResult r = run_traj({"montecarlo", rocket(), "--samples", std::to_string(kSamples), "--seed", "7", "-j2",
+                                "--vary-normal", "rocket.thrust_scale=1,0.05"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["impacts"], kSamples);
+  const double nominal = summary({rocket()})["apex"]["height"];
+  const double sd = j["apex"]["stddev"], mean = j["apex"]["mean"];
+  EXPECT_GT(sd, 0.0);
+  EXPECT_GT(sd, 0.02 * nominal);  // m: about 5 % of it (d ln h / d ln I ~ 1 here)
+  EXPECT_LT(sd, 0.10 * nominal);
+  EXPECT_LE(std::fabs(mean - nominal), kMeanSigmas * sd / std::sqrt(static_cast<double>(kSamples)))
+      << mean << " vs " << nominal;
+}
+
 // The dual-deploy flight: the drogue opens at the apogee, the main at 150 m on the way
 // down, and the rocket lands at the terminal speed under both canopies (the drogue stays on
 // its shock cord; it replaced the tumbling body's drag when it opened).

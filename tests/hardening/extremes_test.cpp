@@ -132,6 +132,13 @@ const Extreme kExtremes[] = {
      {"non_finite"}},  // Sg overflows: said so, and no inf printed
     {"WindSegmentsFarApart", R"({"launch":{"speed":800,"angle":2},"drag":{"model":"G7","bc":0.3},"wind":{"segments":[{"until":1e-300,"speed":1e300,"from":90},{"until":1e300,"speed":3,"from":1e300}]}})",
      {"non_finite", "step_underflow"}},  // the 1e300 wind blows at the muzzle (x = 0 < 1e-300)
+    // The uncertainty scales at their extremes.
+    {"CdScaledToNothing", R"({"launch":{"speed":800,"angle":2},)" BALL R"(,"drag":{"model":"G7","bc":0.3,"cd_scale":1e-300}})",
+     {"impact"}},
+    {"CdScaledEnormous", R"({"launch":{"speed":800,"angle":2},)" BALL R"(,"drag":{"cd":0.3,"cd_scale":1e300}})",
+     {"step_underflow", "non_finite"}},
+    {"ThrustScaledToNothing", R"({"body":{"mass":0.08,"diameter":0.034},"drag":{"cd":0.5},"rocket":{"motor":")" TRAJ_SOURCE_DIR R"(/data/motors/traj_demo_D10.eng","thrust_scale":1e-300}})",
+     {"no_liftoff"}},
 };
 #undef BALL
 

@@ -56,12 +56,14 @@ inline std::vector<nlohmann::json> json_lines(const std::string& text) {
   return out;
 }
 
-// Numeric CSV (no quoted fields): same width as the header, every field a finite number.
+// Numeric CSV (no quoted fields): same width as the header, every field a finite number
+// but the trajectory's last column `event` (a rocket's or recovery's: a name, or empty).
 inline std::size_t expect_finite_csv(const std::string& text, bool allow_empty) {
   const auto rows = lines(text);
   EXPECT_FALSE(rows.empty());
   if (rows.empty()) return 0;
   const auto width = static_cast<std::size_t>(std::count(rows[0].begin(), rows[0].end(), ',')) + 1;
+  const bool event_column = rows[0].size() >= 6 && rows[0].compare(rows[0].size() - 6, 6, ",event") == 0;
   for (std::size_t r = 1; r < rows.size(); ++r) {
     std::vector<std::string> fields;
     std::string f;
@@ -74,6 +76,7 @@ inline std::size_t expect_finite_csv(const std::string& text, bool allow_empty) 
       }
     }
     EXPECT_EQ(fields.size(), width) << rows[r];
+    if (event_column && !fields.empty()) fields.pop_back();
     for (const std::string& v : fields) {
       if (v.empty()) {
         EXPECT_TRUE(allow_empty) << "empty field in row " << r << ": " << rows[r];
