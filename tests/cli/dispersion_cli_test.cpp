@@ -24,6 +24,7 @@ using json = nlohmann::json;
 constexpr std::size_t kShown = 10;  // warning lines of one kind before "N more" (src/cli/common.hpp)
 
 std::string rocket() { return source_path("scenarios/model_rocket.json"); }
+std::string parachute() { return source_path("scenarios/model_rocket_parachute.json"); }
 
 // Lines of `err` that start with `prefix`.
 std::size_t count_lines(const std::string& err, const std::string& prefix) {
@@ -103,6 +104,51 @@ json summary(std::vector<std::string> args) {
 }
 
 double rel(double a, double b) { return std::fabs(a - b) / std::fabs(b); }
+
+// The difference of two directions in degrees, in (-180, 180]; of two axes (period 180), in (-90, 90].
+double angle_diff(double a, double b, double period = 360.0) {
+  double d = std::fmod(a - b, period);
+  if (d > period / 2) d -= period;
+  if (d <= -period / 2) d += period;
+  return d;
+}
+
+TEST(LandingEllipseTest, FollowsTheWind) {
+  // The parachute rocket in a 5 +- 2 m/s wind from four directions: the ellipse's centre lies
+  // downwind of the pad and its major axis along the wind (the speed spreads the drift along it).
+  constexpr double kDriftDirectionTolDeg = 4.0;  // the launch tilt puts the apogee 33 m downrange of a ~660 m drift
+  constexpr double kAxisTolDeg = 0.5;            // the drift along the wind dominates: ~0.003 deg seen
+  for (const double from : {180.0, 90.0, 135.0, 30.0}) {
+    SCOPED_TRACE(from);
+    const RunResult r = run_traj({"montecarlo", parachute(), "--samples", "200", "--seed", "1", "--set",
+                                  "wind.from=" + std::to_string(from), "--vary-normal", "wind.speed=5,2"});
+    const json j = json::parse(r.out);
+    const std::size_t failed = j["failed"];  // a negative draw of the speed is an invalid sample
+    EXPECT_EQ(r.rc, failed > 0 ? 4 : 0) << r.err;
+    EXPECT_EQ(count_lines(r.err, "traj: warning: sample "), std::min(failed, kShown)) << r.err;
+    if (failed > 0) {
+      EXPECT_NE(r.err.find("wind.speed: must be >= 0"), std::string::npos) << r.err;
+    }
+    const json& d = j["dispersion"];
+    EXPECT_EQ(d["count"], j["impacts"]);
+    const double to = from + 180.0;  // the wind blows toward from + 180 deg (x toward z)
+    const double centre = std::atan2(d["mean_z"].get<double>(), d["mean_x"].get<double>()) * 180 / std::numbers::pi;
+    EXPECT_NEAR(angle_diff(centre, to), 0.0, kDriftDirectionTolDeg) << d.dump();
+    EXPECT_NEAR(angle_diff(d["angle_deg"].get<double>(), to, 180.0), 0.0, kAxisTolDeg) << d.dump();
+    EXPECT_GT(d["major"].get<double>(), 100.0 * d["minor"].get<double>());  // a line along the wind
+    EXPECT_NEAR(d["major_95"].get<double>(), 2.4477468306808161 * d["major"].get<double>(), 1e-9 * d["major"].get<double>());
+    EXPECT_GT(std::hypot(d["mean_x"].get<double>(), d["mean_z"].get<double>()), 300.0);  // m downwind
+  }
+}
+
+TEST(LandingEllipseTest, WindDirectionSpreadsAcrossTheWind) {
+  const RunResult r = run_traj({"montecarlo", parachute(), "--samples", "100", "--seed", "1", "--set", "wind.speed=5",
+                                "--vary-normal", "wind.from=180,20"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const json d = json::parse(r.out)["dispersion"];
+  EXPECT_GT(d["minor"].get<double>(), 10.0);  // m: the direction moves the landing sideways
+  EXPECT_NEAR(angle_diff(d["angle_deg"].get<double>(), 90.0, 180.0), 0.0, 10.0) << d.dump();  // across +x
+}
 
 TEST(CdScaleTest, ScalesTheCdOfEveryModel) {
   // Relative: the same drag written two ways. Rounding differs in the last bit, so the
