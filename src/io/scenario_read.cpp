@@ -84,12 +84,13 @@ void read_launch(const Reader& root, LaunchValues& l) {
 void read_drag(const Reader& root, DragValues& d, const SourceInfo& src) {
   if (!root.has("drag")) return;
   const Reader r = root.object("drag");
-  r.allow({"linear", "cd", "cd_table", "model", "bc", "form_factor"});
+  r.allow({"linear", "cd", "cd_table", "model", "bc", "form_factor", "cd_scale"});
   d.present = true;
   d.linear = r.opt_quantity("linear", Dim::mass_rate);
   d.model = r.opt_string("model");
   d.bc = r.opt_quantity("bc", Dim::areal_density);
   d.form_factor = r.opt_quantity("form_factor", Dim::none);
+  d.cd_scale = r.opt_quantity("cd_scale", Dim::none);
   if (r.has("cd")) {
     const json& v = r.at("cd");
     if (!v.is_string()) {
@@ -203,7 +204,7 @@ void read_rocket(const Reader& root, RocketValues& k, const SourceInfo& src) {
   if (!root.has("rocket")) return;
   const Reader r = root.object("rocket");
   r.allow({"motor", "initial_mass", "propellant_mass", "burn_rate", "exhaust_velocity", "isp", "burn_time",
-           "rail_length", "wait_for_liftoff", "delay"});
+           "rail_length", "wait_for_liftoff", "delay", "thrust_scale"});
   k.present = true;
   if (r.has("motor")) {
     k.motor_path = r.string("motor");
@@ -224,6 +225,7 @@ void read_rocket(const Reader& root, RocketValues& k, const SourceInfo& src) {
   k.rail_length = r.opt_quantity("rail_length", Dim::length);
   k.wait_for_liftoff = opt_bool(r, "wait_for_liftoff");
   k.delay = r.opt_quantity("delay", Dim::time);
+  k.thrust_scale = r.opt_quantity("thrust_scale", Dim::none);
 }
 
 // "deploy": "apogee" | "ejection" | {"event": "apogee" | "ejection"} | {"altitude": h} | {"time": t},
