@@ -59,6 +59,7 @@ struct DragValues {
   std::optional<std::string> model;          // a standard drag function, as written ("G7")
   OptD bc;                                   // kg/m^2, ballistic coefficient
   OptD form_factor;                          // dimensionless, i = C_D / C_D,std
+  OptD cd_scale;                             // dimensionless, multiplies the body's C_D
 };
 
 struct AtmosphereValues {
@@ -141,6 +142,7 @@ struct RocketValues {
   OptD rail_length;        // m
   std::optional<bool> wait_for_liftoff;
   OptD delay;              // s, ejection after burnout
+  OptD thrust_scale;       // dimensionless, multiplies the thrust (and so the total impulse)
 };
 
 struct RecoveryValues {
