@@ -1,5 +1,6 @@
 #pragma once
 // What a solver produces: samples streamed to a sink, and a summary.
+#include <cstddef>
 #include <functional>
 #include <optional>
 #include <string>
@@ -36,18 +37,38 @@ struct EventPoint {
   StateVec x = StateVec::Zero();
 };
 
+// One stage's events (none: the run ended first).
+struct StageSummary {
+  std::optional<EventPoint> ignition;    // stage 1: the launch state at t = 0
+  std::optional<EventPoint> burnout;     // the state at its burnout (the mass still on)
+  std::optional<EventPoint> separation;  // the state just after it dropped off (never for the last stage)
+};
+
+// A spent stage flown on from its separation (RocketDef::track_spent_stages):
+// its own run, on the flight clock (t = 0 at the rocket's launch).
+struct SpentStage {
+  std::size_t stage = 0;              // 1 = the bottom stage
+  double mass = 0.0;                  // kg, what it took with it
+  Status status = Status::impact;     // how its run ended (impact: it landed on the target plane)
+  std::optional<EventPoint> landing;  // on the target plane, or on the ground below a higher one (none: it did not land)
+  std::optional<double> drift;        // m, horizontal distance of the landing from the rocket's launch point
+};
+
 // Rocket events (numeric solver, rocket on).
 struct RocketSummary {
   std::optional<double> liftoff_time;  // s, when it left the pad (none: it never did)
-  std::optional<EventPoint> burnout;   // state at burnout (none: the run ended first)
+  std::optional<EventPoint> burnout;   // state at the last stage's burnout (none: the run ended first)
   std::optional<EventPoint> rail_exit; // state leaving the rail (rail_length > 0)
-  double total_impulse = 0.0;          // N s, of the motor
-  double propellant_mass = 0.0;        // kg
+  double total_impulse = 0.0;          // N s, of every stage's motor
+  double propellant_mass = 0.0;        // kg, of every stage
+  std::vector<StageSummary> stages;    // bottom up, one per stage (a single-motor rocket has one)
+  std::vector<SpentStage> spent_stages;  // the dropped stages that separated, when tracked
 };
 
 // A named moment of the flight (liftoff, rail_exit, burnout, apogee,
-// ejection, deploy:NAME, impact), located inside its step. A recovery device
-// that never deployed is listed last, without a point.
+// ejection, deploy:NAME, impact; with stages burnout:N, separation:N,
+// ignition:N), located inside its step. A recovery device that never
+// deployed, and an upper stage that never ignited, are listed last, without a point.
 struct FlightEvent {
   std::string name;
   std::optional<EventPoint> point;

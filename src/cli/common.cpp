@@ -81,9 +81,22 @@ void Warnings::settings(const io::Scenario& s) {
 
 bool Warnings::result(const io::Scenario& s, const Summary& sum) {
   // A recovery device whose trigger never came (an altitude above the apogee, a
-  // time after the landing): the flight is still the answer, landing without it.
+  // time after the landing), an upper stage that never ignited (the flight
+  // ended first): the flight is still the answer, landing without it.
   for (const FlightEvent& e : sum.events) {
-    if (!e.point) line(settings_, fmt::format("{}: {}: {} never happened (the device did not deploy)", s.source, s.name, e.name));
+    if (e.point) continue;
+    const bool device = e.name.starts_with("deploy:");
+    line(settings_, fmt::format("{}: {}: {} never happened ({})", s.source, s.name, e.name,
+                                device ? "the device did not deploy" : "the flight ended first"));
+  }
+  // A tracked spent stage whose own run stopped before it landed: its landing was asked for.
+  if (sum.rocket) {
+    for (const SpentStage& sp : sum.rocket->spent_stages) {
+      if (sp.landing) continue;
+      line(incomplete_, fmt::format("{}: {}: incomplete: spent stage {} did not land ({})", s.source, s.name, sp.stage,
+                                    to_string(sp.status)));
+      return true;
+    }
   }
   if (const std::optional<std::string> why = io::incomplete_reason(s, sum)) {
     line(incomplete_, fmt::format("{}: {}: incomplete ({}): {}", s.source, s.name, to_string(sum.status), *why));

@@ -13,14 +13,26 @@ namespace traj {
 
 namespace {
 
-// Burn at the motor's mean effective exhaust speed (the rocket equation less
-// gravity loss), then a vacuum coast to apex and a fall from it.
+// The rocket equation for each stage in turn (no losses): the ideal delta-v
+// (m/s), each stage at its motor's mean effective exhaust speed, the mass
+// falling by its propellant and, at each separation, by the spent stage.
+double ideal_delta_v(const RocketDef& r, double m0) {
+  double dv = 0.0, m = m0;
+  for (std::size_t i = 0; i < r.stages.size(); ++i) {
+    const StageDef& s = r.stages[i];
+    const double m1 = m - s.propellant_mass;
+    dv += total_impulse(s.motor) / s.propellant_mass * std::log(m / m1);
+    m = i + 1 < r.stages.size() ? m1 - s.dropped_mass : m1;
+  }
+  return dv;
+}
+
+// Burn at the motors' mean effective exhaust speeds (the rocket equation less
+// gravity loss over the burn, delays included), then a vacuum coast to apex and a fall from it.
 double rocket_estimate(const Problem& p) {
   const RocketDef& r = *p.rocket;
-  const double tb = burn_time(r.motor);
-  const double m0 = p.body.mass, m1 = m0 - r.propellant_mass;
-  const double u_eff = total_impulse(r.motor) / r.propellant_mass;
-  const double vb = std::max(u_eff * std::log(m0 / m1) - p.gravity * tb, 0.0);
+  const double tb = last_burnout_time(r);
+  const double vb = std::max(ideal_delta_v(r, p.body.mass) - p.gravity * tb, 0.0);
   const double hb = 0.5 * vb * tb;
   const double coast_up = vb / p.gravity;
   const double fall = std::sqrt(2.0 * (hb + 0.5 * vb * coast_up) / p.gravity);
@@ -65,10 +77,9 @@ double default_max_time(const Problem& p) {
   double lightest = p.body.mass;                     // kg
   if (p.rocket) {
     const RocketDef& r = *p.rocket;
-    burn = burn_time(r.motor);
-    const double m0 = p.body.mass, m1 = m0 - r.propellant_mass;
-    up += total_impulse(r.motor) / r.propellant_mass * std::log(m0 / m1);  // the rocket equation, no losses
-    lightest = m1;
+    burn = last_burnout_time(r);
+    up += ideal_delta_v(r, p.body.mass);  // the rocket equation, no losses
+    lightest = burnout_mass(r, p.body.mass);
   }
   if (p.mass_rate && p.mass_rate->rate < 0.0 && std::isfinite(p.mass_rate->duration)) {
     lightest = p.body.mass + p.mass_rate->rate * p.mass_rate->duration;

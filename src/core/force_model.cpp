@@ -70,7 +70,7 @@ System::System(const Problem& p)
     breakpoints_.push_back(p.mass_rate->duration);
   }
   if (p.rocket && p.rocket->ejection_delay) {
-    ejection_ = burn_time(p.rocket->motor) + *p.rocket->ejection_delay;
+    ejection_ = last_burnout_time(*p.rocket) + *p.rocket->ejection_delay;
     breakpoints_.push_back(ejection_);
   }
   if (!p.recovery.empty()) {

@@ -26,8 +26,8 @@ namespace traj {
 using ForceModel = std::variant<DragForce, StandardDragForce, MagnusForce, ThrustForce, MassRateForce, CoriolisForce,
                                 RecoveryForce>;
 
-// Adds a rocket's thrust model, its breakpoints (burnout, curve points,
-// liftoff) and its launch guide (src/core/forces/thrust.cpp).
+// Adds a rocket's thrust model, its breakpoints (each stage's ignition,
+// curve points and burnout, liftoff) and its launch guide (src/core/forces/thrust.cpp).
 void add_rocket(const Problem& p, std::vector<ForceModel>& forces, std::vector<double>& breakpoints,
                 std::optional<LaunchGuide>& guide);
 
@@ -58,7 +58,7 @@ class System {
   // (its deployment and the end of its inflation become breakpoints).
   const RecoveryForce* recovery() const;
   void deploy(std::size_t i, double t);
-  // s, the rocket's ejection (burnout + delay; infinity without one).
+  // s, the rocket's ejection (the last stage's burnout + delay; infinity without one).
   double ejection_time() const { return ejection_; }
 
  private:

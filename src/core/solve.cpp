@@ -6,6 +6,7 @@
 #include "force_model.hpp"
 #include "methods.hpp"
 #include "tracker.hpp"
+#include "traj/flight_time.hpp"
 #include "traj/spin_drift.hpp"
 #include "traj/terminal.hpp"
 #include "traj/vacuum.hpp"
@@ -17,7 +18,7 @@ namespace {
 std::optional<double> terminal_for(const Problem& p) {
   if (!p.drag || magnus_owns_drag(p)) return std::nullopt;  // C_D varies with spin: no single value
   TerminalInput in;
-  in.mass = p.rocket ? p.body.mass - p.rocket->propellant_mass : p.body.mass;  // a rocket descends dry
+  in.mass = p.rocket ? burnout_mass(*p.rocket, p.body.mass) : p.body.mass;  // a rocket descends dry
   in.gravity = p.gravity;
   in.area = p.body.area;
   in.diameter = p.body.diameter;
@@ -44,6 +45,52 @@ void flag_overflow(Summary& s) {
   s.time_of_flight.reset();
   s.range.reset();
   s.spin_drift.reset();
+}
+
+// A spent stage flies on from its separation state as a body of its own: the
+// mass it took, the rocket's body size and drag, the same air, wind, Earth,
+// gravity, target plane and integrator settings; no thrust, no recovery
+// devices, no spin. Its clock starts at the separation; its time limit is
+// the default for its own flight.
+Problem spent_stage_problem(const Problem& p, double mass, const EventPoint& sep) {
+  Problem q;
+  q.body = p.body;
+  q.body.mass = mass;
+  q.launch.position = position(sep.x);
+  q.launch.velocity = velocity(sep.x);
+  const double v = q.launch.velocity.norm();
+  q.launch.direction = v > 0.0 ? Vec3(q.launch.velocity / v) : p.launch.direction;
+  q.target = p.target;
+  q.gravity = p.gravity;
+  q.atmosphere = p.atmosphere;
+  q.wind = p.wind;
+  q.drag = p.drag;
+  q.earth = p.earth;
+  q.solver = p.solver;
+  q.solver.max_time = default_max_time(q);
+  q.solver.max_steps = std::max(p.solver.max_steps, default_max_steps(q));
+  return q;
+}
+
+// Each stage that separated, flown on to the ground by the same solve().
+void track_spent_stages(const Problem& p, Summary& s) {
+  RocketSummary& r = *s.rocket;
+  for (std::size_t i = 0; i + 1 < r.stages.size(); ++i) {
+    const std::optional<EventPoint>& sep = r.stages[i].separation;
+    if (!sep) continue;
+    SpentStage st;
+    st.stage = i + 1;
+    st.mass = p.rocket->stages[i].dropped_mass;
+    const Summary f = solve(spent_stage_problem(p, st.mass, *sep), SolveOptions{}, nullptr);
+    st.status = f.status;
+    if (f.status == Status::impact || f.status == Status::ground) {
+      EventPoint land = f.final_state;
+      land.t += sep->t;  // on the flight clock
+      st.landing = land;
+      st.drift = std::hypot(land.x[0] - p.launch.position.x(), land.x[2] - p.launch.position.z());
+    }
+    r.spent_stages.push_back(st);
+  }
 }
 
 }  // namespace
@@ -84,6 +131,7 @@ Summary solve(const Problem& p, const SolveOptions& opt, const SampleSink& sink,
   Summary s = closed_form_applies(p) && !opt.force_numeric ? VacuumFlight(p).run(opt.interval, sink, grid, rows)
                                                             : integrate(p, opt.interval, sink, grid, rows);
   flag_overflow(s);
+  if (p.rocket && p.rocket->track_spent_stages && s.rocket) track_spent_stages(p, s);
   if (s.solver == "analytic") {  // the closed form's events: its apex and impact
     if (s.apex) s.events.push_back({"apogee", s.apex});
     if (s.impact) s.events.push_back({"impact", s.impact});

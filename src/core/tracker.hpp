@@ -164,6 +164,11 @@ class Tracker {
   // After step(): whether an event inside the step ended it early, at (t, x),
   // where the system changed (a deployment): the driver continues from there.
   bool cut(double& t, StateVec& x) {
+    if (sep_t_ == t) {  // a separation at the step's end: the state without the spent stage
+      sep_t_ = kNever;
+      x = sep_x_;
+      return true;
+    }
     if (!cut_pending_) return false;
     cut_pending_ = false;
     t = cut_x_t_;
@@ -176,6 +181,10 @@ class Tracker {
     const char* name = why == Status::impact ? "impact" : why == Status::ground ? "ground" : "";
     if (t > last_emitted_ || samples_ == 0) emit(t, x, name);
     if (*name) s_.events.push_back({name, EventPoint{t, x}});
+    if (s_.rocket) {
+      for (std::size_t i = 1; i < clock_.size(); ++i)
+        if (!s_.rocket->stages[i].ignition) s_.events.push_back({std::string(stage_name(kIgnition, i)), std::nullopt});
+    }
     if (recovery_) {
       for (std::size_t i = 0; i < pending_.size(); ++i)
         if (!(recovery_->deployed_at(i) <= t)) s_.events.push_back({"deploy:" + recovery_->devices()[i].name, std::nullopt});
@@ -198,16 +207,33 @@ class Tracker {
   static constexpr int kVy = 4;  // state index of vertical velocity
 
   void init_rocket(const Problem& p) {
+    const RocketDef& def = *p.rocket;
     RocketSummary& r = s_.rocket.emplace();
-    r.total_impulse = total_impulse(p.rocket->motor);
-    r.propellant_mass = p.rocket->propellant_mass;
-    burnout_ = burn_time(p.rocket->motor);
+    r.total_impulse = total_impulse(def);
+    r.propellant_mass = total_propellant(def);
+    clock_ = stage_clock(def);
+    const std::size_t n = clock_.size();
+    r.stages.resize(n);
+    r.stages[0].ignition = EventPoint{0.0, x0_};
+    // One stage: "burnout"; several: burnout:N, separation:N (stage N drops off), ignition:N.
+    for (std::size_t i = 0; i < n; ++i) {
+      dropped_.push_back(def.stages[i].dropped_mass);
+      stage_names_.push_back(n == 1 ? std::string("burnout") : fmt_stage("burnout", i));
+      stage_names_.push_back(fmt_stage("separation", i));
+      stage_names_.push_back(fmt_stage("ignition", i));
+    }
     if (sys_.guide()) {
       held_ = sys_.guide()->liftoff;
       rail_ = sys_.guide()->rail_length > 0.0;
     }
     if (held_ < kNever) r.liftoff_time = held_;
   }
+
+  static std::string fmt_stage(std::string_view what, std::size_t i) {
+    return std::string(what) + ":" + std::to_string(i + 1);
+  }
+  std::string_view stage_name(int what, std::size_t i) const { return stage_names_[3 * i + what]; }
+  static constexpr int kBurnout = 0, kSeparation = 1, kIgnition = 2;
 
   // The earliest deployment inside (t0, t1] of a device whose trigger (the
   // apogee at `apex`, or descending through its altitude) falls in the step;
@@ -266,10 +292,27 @@ class Tracker {
       events_.push_back({te, r.rail_exit->x, "rail_exit"});
     }
     if (held_ > t0 && held_ <= t1) events_.push_back({held_, held_ == t1 ? x1 : dense().at(held_), "liftoff"});
-    if (!r.burnout && t1 == burnout_) {
-      r.burnout = EventPoint{t1, x1};
-      events_.push_back({t1, x1, "burnout"});
-      if (held_ == kNever) return true;
+    // Each stage's burnout, and the next one's ignition, where the spent stage drops off: breakpoints,
+    // so a step ends on them. Several fall on one step end when a delay is 0.
+    const std::size_t n = clock_.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      StageSummary& st = r.stages[i];
+      if (!st.burnout && t1 == clock_[i].burnout) {
+        st.burnout = EventPoint{t1, x1};
+        if (i + 1 == n) r.burnout = st.burnout;
+        events_.push_back({t1, x1, stage_name(kBurnout, i)});
+        if (held_ == kNever) return true;  // the first stage burnt out on the pad
+      }
+      if (i + 1 < n && !st.separation && st.burnout && t1 == clock_[i + 1].ignition) {
+        // The state jumps: the spent stage takes its mass with it; the step is cut here (cut()).
+        sep_x_ = x1;
+        sep_x_[6] -= dropped_[i];
+        sep_t_ = t1;
+        st.separation = EventPoint{t1, sep_x_};
+        r.stages[i + 1].ignition = st.separation;
+        events_.push_back({t1, sep_x_, stage_name(kSeparation, i)});
+        events_.push_back({t1, sep_x_, stage_name(kIgnition, i + 1)});
+      }
     }
     if (t1 == sys_.ejection_time()) events_.push_back({t1, x1, "ejection"});
     return false;
@@ -354,7 +397,7 @@ class Tracker {
     for (;;) {
       const double t = grid_.time(next_);
       if (t > t_end || (strict_end && t >= t_end)) break;
-      emit(t, dense().at(t));
+      emit(t, t == sep_t_ ? sep_x_ : dense().at(t));
       ++next_;
     }
   }
@@ -388,7 +431,11 @@ class Tracker {
   long range_next_ = 1;       // the next row's k
   long range_last_ = 0;       // the last row's k (0: no rows)
   bool range_ends_run_ = false;
-  double burnout_ = 0.0;  // s (rocket)
+  std::vector<StageClock> clock_;         // each stage's ignition and burnout (rocket)
+  std::vector<double> dropped_;           // kg, each stage's mass left behind at separation
+  std::vector<std::string> stage_names_;  // burnout, separation, ignition names of each stage (event storage)
+  double sep_t_ = kNever;                 // s, a separation at the end of the current step
+  StateVec sep_x_;                        // the state just after it
   double held_ = 0.0;     // s, on the pad before this (rocket)
   bool rail_ = false;
   const RecoveryForce* recovery_ = nullptr;

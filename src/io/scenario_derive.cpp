@@ -455,6 +455,9 @@ void note_inert_settings(const ScenarioValues& v, Scenario& s) {
                                    "drift estimate assumes it does not", *sg));
   }
   if (p.earth && !p.has_coriolis()) note("earth", "has no effect with rotation 0");
+  if (p.rocket && p.rocket->track_spent_stages && p.rocket->stages.size() < 2) {
+    note("rocket.track_spent_stages", "has no effect: a rocket of one stage drops nothing");
+  }
   if (!p.wind.segments.empty() && std::isinf(p.wind.segments.back().until) && (v.wind.velocity || v.wind.speed)) {
     note(v.wind.velocity ? "wind.velocity" : "wind.speed",
          "has no effect: the last of wind.segments runs to the end of the flight");

@@ -86,11 +86,11 @@ const Scalar kScalars[] = {
     TRAJ_SCALAR("solver.min_step", Dim::time, solver, min_step),
     TRAJ_SCALAR("solver.initial_step", Dim::time, solver, initial_step),
     TRAJ_SCALAR("rocket.initial_mass", Dim::mass, rocket, initial_mass),
-    TRAJ_SCALAR("rocket.propellant_mass", Dim::mass, rocket, propellant_mass),
-    TRAJ_SCALAR("rocket.burn_rate", Dim::mass_rate, rocket, burn_rate),
-    TRAJ_SCALAR("rocket.exhaust_velocity", Dim::speed, rocket, exhaust_velocity),
-    TRAJ_SCALAR("rocket.isp", Dim::time, rocket, isp),
-    TRAJ_SCALAR("rocket.burn_time", Dim::time, rocket, burn_time),
+    TRAJ_SCALAR("rocket.propellant_mass", Dim::mass, rocket, own.propellant_mass),
+    TRAJ_SCALAR("rocket.burn_rate", Dim::mass_rate, rocket, own.burn_rate),
+    TRAJ_SCALAR("rocket.exhaust_velocity", Dim::speed, rocket, own.exhaust_velocity),
+    TRAJ_SCALAR("rocket.isp", Dim::time, rocket, own.isp),
+    TRAJ_SCALAR("rocket.burn_time", Dim::time, rocket, own.burn_time),
     TRAJ_SCALAR("rocket.rail_length", Dim::length, rocket, rail_length),
     TRAJ_SCALAR("rocket.delay", Dim::time, rocket, delay),
     TRAJ_SCALAR("mass_rate.rate", Dim::mass_rate, mass_rate, rate),
@@ -141,6 +141,20 @@ std::optional<std::pair<Dim, RecoveryField>> recovery_dimension(const std::vecto
   return std::nullopt;
 }
 
+// rocket.stages.N.KEY: the dimension and the field.
+using StageField = OptD StageValues::*;
+std::optional<std::pair<Dim, StageField>> stage_dimension(const std::vector<std::string_view>& p) {
+  if (p.size() != 4 || p[0] != "rocket" || p[1] != "stages" || !index_of(p[2])) return std::nullopt;
+  if (p[3] == "propellant_mass") return std::pair{Dim::mass, &StageValues::propellant_mass};
+  if (p[3] == "burn_rate") return std::pair{Dim::mass_rate, &StageValues::burn_rate};
+  if (p[3] == "exhaust_velocity") return std::pair{Dim::speed, &StageValues::exhaust_velocity};
+  if (p[3] == "isp") return std::pair{Dim::time, &StageValues::isp};
+  if (p[3] == "burn_time") return std::pair{Dim::time, &StageValues::burn_time};
+  if (p[3] == "dry_mass") return std::pair{Dim::mass, &StageValues::dry_mass};
+  if (p[3] == "ignition_delay") return std::pair{Dim::time, &StageValues::ignition_delay};
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::vector<std::string_view> scalar_value_paths() {
@@ -165,6 +179,7 @@ std::optional<Dim> path_dimension(std::string_view path) {
   if (p.size() >= 3 && p[0] == "recovery" && index_of(p[1])) {
     if (const auto d = recovery_dimension(p)) return d->first;
   }
+  if (const auto d = stage_dimension(p)) return d->first;
   if (p.size() == 2 && p[0] == "wind" && p[1] == "speed") return Dim::speed;
   if (p.size() == 2 && p[0] == "wind" && p[1] == "from") return Dim::angle;
   if (p.size() == 4 && p[0] == "wind" && (p[1] == "layers" || p[1] == "segments") && index_of(p[2])) {
@@ -283,6 +298,25 @@ std::optional<ValueSetter> value_setter(const ScenarioValues& v, std::string_vie
     const RecoveryField fields[] = {&RecoveryValues::cd,       &RecoveryValues::diameter, &RecoveryValues::area,
                                     &RecoveryValues::inflation_time, &RecoveryValues::altitude,
                                     &RecoveryValues::time,     &RecoveryValues::delay};
+    for (std::size_t k = 0; k < std::size(fields); ++k)
+      if (fields[k] == f->second) return ValueSetter{f->first, kSet[k], *n};
+  }
+  if (const auto f = stage_dimension(p)) {
+    // A stage the scenario has.
+    const auto n = index_of(p[2]);
+    if (*n >= v.rocket.stages.size()) return std::nullopt;
+    static constexpr SetFn kSet[] = {
+        [](ScenarioValues& w, double x, std::size_t a, std::size_t) { w.rocket.stages[a].propellant_mass = x; },
+        [](ScenarioValues& w, double x, std::size_t a, std::size_t) { w.rocket.stages[a].burn_rate = x; },
+        [](ScenarioValues& w, double x, std::size_t a, std::size_t) { w.rocket.stages[a].exhaust_velocity = x; },
+        [](ScenarioValues& w, double x, std::size_t a, std::size_t) { w.rocket.stages[a].isp = x; },
+        [](ScenarioValues& w, double x, std::size_t a, std::size_t) { w.rocket.stages[a].burn_time = x; },
+        [](ScenarioValues& w, double x, std::size_t a, std::size_t) { w.rocket.stages[a].dry_mass = x; },
+        [](ScenarioValues& w, double x, std::size_t a, std::size_t) { w.rocket.stages[a].ignition_delay = x; },
+    };
+    const StageField fields[] = {&StageValues::propellant_mass, &StageValues::burn_rate, &StageValues::exhaust_velocity,
+                                 &StageValues::isp,             &StageValues::burn_time, &StageValues::dry_mass,
+                                 &StageValues::ignition_delay};
     for (std::size_t k = 0; k < std::size(fields); ++k)
       if (fields[k] == f->second) return ValueSetter{f->first, kSet[k], *n};
   }

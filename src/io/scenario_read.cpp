@@ -199,12 +199,8 @@ void read_solver(const Reader& root, SolverValues& s) {
   s.numeric = opt_bool(r, "numeric");
 }
 
-void read_rocket(const Reader& root, RocketValues& k, const SourceInfo& src) {
-  if (!root.has("rocket")) return;
-  const Reader r = root.object("rocket");
-  r.allow({"motor", "initial_mass", "propellant_mass", "burn_rate", "exhaust_velocity", "isp", "burn_time",
-           "rail_length", "wait_for_liftoff", "delay"});
-  k.present = true;
+// A motor's keys, in the rocket object or in one of its stages.
+void read_stage(const Reader& r, StageValues& k, const SourceInfo& src) {
   if (r.has("motor")) {
     k.motor_path = r.string("motor");
     try {
@@ -215,15 +211,40 @@ void read_rocket(const Reader& root, RocketValues& k, const SourceInfo& src) {
       k.motor_error = e.what();
     }
   }
-  k.initial_mass = r.opt_quantity("initial_mass", Dim::mass);
   k.propellant_mass = r.opt_quantity("propellant_mass", Dim::mass);
   k.burn_rate = r.opt_quantity("burn_rate", Dim::mass_rate);
   k.exhaust_velocity = r.opt_quantity("exhaust_velocity", Dim::speed);
   k.isp = r.opt_quantity("isp", Dim::time);
   k.burn_time = r.opt_quantity("burn_time", Dim::time);
+}
+
+void read_rocket(const Reader& root, RocketValues& k, const SourceInfo& src) {
+  if (!root.has("rocket")) return;
+  const Reader r = root.object("rocket");
+  r.allow({"motor", "initial_mass", "propellant_mass", "burn_rate", "exhaust_velocity", "isp", "burn_time",
+           "rail_length", "wait_for_liftoff", "delay", "stages", "track_spent_stages"});
+  k.present = true;
+  read_stage(r, k.own, src);
+  if (r.has("stages")) {
+    const json& list = r.at("stages");
+    if (!list.is_array()) r.fail("stages", fmt::format("expected an array of stages (from the bottom up), got {}", describe(list)));
+    k.stages_present = true;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const Reader sr(list[i], fmt::format("{}[{}]", r.path("stages"), i), r.units());
+      sr.allow({"motor", "propellant_mass", "burn_rate", "exhaust_velocity", "isp", "burn_time", "dry_mass",
+                "ignition_delay"});
+      StageValues st;
+      read_stage(sr, st, src);
+      st.dry_mass = sr.opt_quantity("dry_mass", Dim::mass);
+      st.ignition_delay = sr.opt_quantity("ignition_delay", Dim::time);
+      k.stages.push_back(std::move(st));
+    }
+  }
+  k.initial_mass = r.opt_quantity("initial_mass", Dim::mass);
   k.rail_length = r.opt_quantity("rail_length", Dim::length);
   k.wait_for_liftoff = opt_bool(r, "wait_for_liftoff");
   k.delay = r.opt_quantity("delay", Dim::time);
+  k.track_spent_stages = opt_bool(r, "track_spent_stages");
 }
 
 // "deploy": "apogee" | "ejection" | {"event": "apogee" | "ejection"} | {"altitude": h} | {"time": t},

@@ -32,13 +32,16 @@ void derive_delay(const Checker& c, const ScenarioValues& v, Scenario& s) {
   if (!r.delay || !s.problem.rocket) return;
   c.non_negative("rocket.delay", *r.delay, Dim::time);
   s.problem.rocket->ejection_delay = *r.delay;
-  if (!r.motor || r.motor->delays.empty()) return;
-  const std::vector<double> listed = listed_delays(r.motor->delays);
+  // The ejection charge is the last stage's motor's.
+  const StageValues& last = r.stages_present && !r.stages.empty() ? r.stages.back() : r.own;
+  const std::shared_ptr<const MotorFile>& motor = last.motor;
+  if (!motor || motor->delays.empty()) return;
+  const std::vector<double> listed = listed_delays(motor->delays);
   const bool ok = std::any_of(listed.begin(), listed.end(), [&](double d) { return std::fabs(d - *r.delay) < 1e-9; });
   if (!ok) {
     s.warnings.push_back(fmt::format("{}: {} is not one of the delays motor {} lists (\"{}\")",
-                                     join_path(v.prefix, "rocket.delay"), c.show(*r.delay, Dim::time), r.motor->name,
-                                     r.motor->delays));
+                                     join_path(v.prefix, "rocket.delay"), c.show(*r.delay, Dim::time), motor->name,
+                                     motor->delays));
   }
 }
 
@@ -77,7 +80,7 @@ void derive_recovery(const Checker& c, const ScenarioValues& v, Scenario& s) {
       case DeployKind::apogee: break;
       case DeployKind::ejection:
         if (!p.rocket || !p.rocket->ejection_delay) {
-          c.fail(at("deploy"), "\"ejection\" needs a rocket with rocket.delay (s after burnout)");
+          c.fail(at("deploy"), "\"ejection\" needs a rocket with rocket.delay (s after the last stage's burnout)");
         }
         break;
       case DeployKind::altitude:

@@ -127,20 +127,31 @@ struct SolverValues {
   std::optional<bool> numeric;
 };
 
-struct RocketValues {
-  bool present = false;
+// One motor's keys: a stage's (rocket.stages[i]), or the rocket's own
+// (rocket.motor, rocket.burn_rate, ...: a rocket of one stage).
+struct StageValues {
   std::string motor_path;  // as written ("" = absent)
   std::shared_ptr<const MotorFile> motor;  // loaded once by the parser
   std::string motor_error;                 // why it could not be, reported by derive()
-  OptD initial_mass;       // kg
   OptD propellant_mass;    // kg
   OptD burn_rate;          // kg/s
   OptD exhaust_velocity;   // m/s
   OptD isp;                // s
   OptD burn_time;          // s
+  OptD dry_mass;           // kg, a stage's airframe (dropped with it)
+  OptD ignition_delay;     // s, a stage's, after the previous stage's burnout
+};
+
+struct RocketValues {
+  bool present = false;
+  StageValues own;         // the keys of a rocket without stages
+  bool stages_present = false;       // "stages" written (perhaps empty)
+  std::vector<StageValues> stages;   // from the bottom up
+  OptD initial_mass;       // kg, the whole rocket at launch
   OptD rail_length;        // m
   std::optional<bool> wait_for_liftoff;
-  OptD delay;              // s, ejection after burnout
+  OptD delay;              // s, ejection after the last stage's burnout
+  std::optional<bool> track_spent_stages;
 };
 
 struct RecoveryValues {

@@ -181,18 +181,64 @@ void spin_fields(JsonWriter& j, const Problem& p, const Summary& sum) {
   if (sum.cd_model) j.field("cd_model", *sum.cd_model);
 }
 
-// liftoff_time, burnout {time, speed, altitude, mass}, rail_exit {time, speed}, total_impulse, propellant_mass.
-void rocket_fields(JsonWriter& j, const Conv& c, const RocketSummary& r) {
-  if (r.liftoff_time) j.field("liftoff_time", *r.liftoff_time);
-  if (r.burnout) {
-    j.key("burnout").begin_object();
-    j.field("time", r.burnout->t);
-    j.field("speed", c.spd(velocity(r.burnout->x).norm()));
-    j.field("altitude", c.len(r.burnout->x[1]));
-    j.field("x", c.len(r.burnout->x[0]));
-    j.field("mass", c.mass(r.burnout->x[6]));
+// An event's {time, speed, altitude, x, mass}.
+void stage_event(JsonWriter& j, const Conv& c, std::string_view key, const std::optional<EventPoint>& e) {
+  j.key(key);
+  if (!e) {
+    j.value(nullptr);
+    return;
+  }
+  j.begin_object();
+  j.field("time", e->t);
+  j.field("speed", c.spd(velocity(e->x).norm()));
+  j.field("altitude", c.len(e->x[1]));
+  j.field("x", c.len(e->x[0]));
+  j.field("mass", c.mass(e->x[6]));
+  j.end_object();
+}
+
+// Several stages: each one's ignition, burnout and separation (null when the
+// run ended first), and each tracked spent stage's landing.
+void stage_fields(JsonWriter& j, const Conv& c, const Problem& p, const RocketSummary& r) {
+  j.key("stages").begin_array();
+  for (std::size_t i = 0; i < r.stages.size(); ++i) {
+    const StageSummary& st = r.stages[i];
+    j.begin_object();
+    j.field("stage", i + 1);
+    if (!p.rocket->stages[i].motor_name.empty()) j.field("motor", p.rocket->stages[i].motor_name);
+    stage_event(j, c, "ignition", st.ignition);
+    stage_event(j, c, "burnout", st.burnout);
+    if (i + 1 < r.stages.size()) stage_event(j, c, "separation", st.separation);
     j.end_object();
   }
+  j.end_array();
+  if (!p.rocket->track_spent_stages) return;
+  j.key("spent_stages").begin_array();
+  for (const SpentStage& sp : r.spent_stages) {
+    j.begin_object();
+    j.field("stage", sp.stage);
+    j.field("mass", c.mass(sp.mass));
+    j.field("status", to_string(sp.status));
+    j.key("landing");
+    if (sp.landing) {
+      j.begin_object();
+      j.field("time", sp.landing->t);
+      state_fields(j, c, sp.landing->x);
+      j.field("drift", c.len(sp.drift.value_or(NAN)));  // horizontal distance from the launch point
+      j.end_object();
+    } else {
+      j.value(nullptr);
+    }
+    j.end_object();
+  }
+  j.end_array();
+}
+
+// liftoff_time, burnout {time, speed, altitude, x, mass} (the last stage's), rail_exit {time, speed},
+// total_impulse, propellant_mass (all stages); with several stages, stages and spent_stages.
+void rocket_fields(JsonWriter& j, const Conv& c, const Problem& p, const RocketSummary& r) {
+  if (r.liftoff_time) j.field("liftoff_time", *r.liftoff_time);
+  if (r.burnout) stage_event(j, c, "burnout", r.burnout);
   if (r.rail_exit) {
     j.key("rail_exit").begin_object();
     j.field("time", r.rail_exit->t);
@@ -201,6 +247,7 @@ void rocket_fields(JsonWriter& j, const Conv& c, const RocketSummary& r) {
   }
   j.field("total_impulse", c.force(r.total_impulse));  // N s | lb s
   j.field("propellant_mass", c.mass(r.propellant_mass));
+  if (r.stages.size() > 1) stage_fields(j, c, p, r);
 }
 
 // The summary's fields, into the object `j` has open.
@@ -249,7 +296,7 @@ void summary_fields(JsonWriter& j, const Scenario& s, const Summary& sum) {
   if (sum.stability_factor) j.field("stability_factor", *sum.stability_factor);
   if (sum.spin_drift) j.field("spin_drift", c.len(*sum.spin_drift));
   if (s.problem.spin) spin_fields(j, s.problem, sum);
-  if (sum.rocket) rocket_fields(j, c, *sum.rocket);
+  if (sum.rocket) rocket_fields(j, c, s.problem, *sum.rocket);
   // The flight's events in time order; a device that never deployed has null figures.
   j.key("events").begin_array();
   for (const FlightEvent& e : sum.events) {

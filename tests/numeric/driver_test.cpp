@@ -86,8 +86,7 @@ TEST(DriverTest, EveryMethodEndsAStepOnBurnoutAndFindsTheRailExit) {
   const double a = 80 * std::numbers::pi / 180;
   p.launch.direction = Vec3(std::cos(a), std::sin(a), 0.0);
   RocketDef r;
-  r.motor = ConstantBurn{0.02, 800.0, 1.5};  // kg/s, m/s, s: 16 N for 1.5 s
-  r.propellant_mass = 0.03;
+  r.stages = {make_stage(ConstantBurn{0.02, 800.0, 1.5}, 0.03)};  // kg/s, m/s, s: 16 N for 1.5 s
   r.rail_length = 1.0;  // m
   p.rocket = r;
   p.body.mass = 0.5;

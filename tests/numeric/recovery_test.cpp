@@ -99,8 +99,7 @@ TEST(RecoveryTest, EjectionAtBurnoutPlusDelay) {
   Problem p = drop(0);
   p.body.mass = 0.1;
   RocketDef r;
-  r.motor = ConstantBurn{0.01, 800.0, 2.0};
-  r.propellant_mass = 0.02;
+  r.stages = {make_stage(ConstantBurn{0.01, 800.0, 2.0}, 0.02)};
   r.ejection_delay = 4.0;
   p.rocket = r;
   p.launch.direction = Vec3(0, 1, 0);

@@ -27,8 +27,7 @@ Problem constant_burn(double dry, double prop, double rate, double u, double ang
   const double a = angle_deg * std::numbers::pi / 180;
   p.launch.direction = angle_deg == 90.0 ? Vec3(0, 1, 0) : Vec3(std::cos(a), std::sin(a), 0);
   RocketDef r;
-  r.motor = ConstantBurn{rate, u, prop / rate};
-  r.propellant_mass = prop;
+  r.stages = {make_stage(ConstantBurn{rate, u, prop / rate}, prop)};
   p.rocket = r;
   p.body.mass = dry + prop;
   p.solver.max_time = 1000;
@@ -175,8 +174,7 @@ TEST(RocketTest, ThrustCurveBurnoutSpeedMatchesRocketEquation) {
     p.launch.direction = Vec3(0, 1, 0);
     p.launch.position = Vec3(0, 1, 0);  // above the target plane: zero thrust at t = 0 is not an impact
     RocketDef r;
-    r.motor = m.curve;
-    r.propellant_mass = m.propellant_mass;
+    r.stages = {make_stage(m.curve, m.propellant_mass)};
     p.rocket = r;
     p.body.mass = airframe + m.total_mass;
     p.solver.max_time = m.curve.burn_time() + 1.0;
@@ -197,14 +195,13 @@ TEST(RocketTest, ThrustCurveLiftoffWhenThrustEqualsWeight) {
   p.gravity = kG;
   p.launch.direction = Vec3(0, 1, 0);
   RocketDef r;
-  r.motor = m.curve;
-  r.propellant_mass = m.propellant_mass;
+  r.stages = {make_stage(m.curve, m.propellant_mass)};
   p.rocket = r;
   p.body.mass = 0.05 + m.total_mass;
   const Summary s = solve(p, {}, nullptr);
   ASSERT_TRUE(s.rocket->liftoff_time);
   const double t = *s.rocket->liftoff_time;
-  const double weight = (p.body.mass - propellant_burned(*p.rocket, t)) * kG;
+  const double weight = (p.body.mass - propellant_burned(p.rocket->stages[0], t)) * kG;
   EXPECT_NEAR(m.curve.at(t), weight, 1e-9);
   EXPECT_GT(t, 0.0);
   EXPECT_LT(t, 0.031);  // on the first segment (0.946 N at 0.031 s)

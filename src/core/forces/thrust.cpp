@@ -62,24 +62,61 @@ double total_impulse(const Motor& m) {
   return std::get<ThrustCurve>(m).total_impulse();
 }
 
-double propellant_burned(const RocketDef& r, double t) {
-  if (const auto* cb = std::get_if<ConstantBurn>(&r.motor)) return cb->burn_rate * std::clamp(t, 0.0, cb->burn_time);
-  const ThrustCurve& c = std::get<ThrustCurve>(r.motor);
-  return r.propellant_mass * (c.impulse_at(t) / c.total_impulse());
+std::vector<StageClock> stage_clock(const RocketDef& r) {
+  std::vector<StageClock> out;
+  out.reserve(r.stages.size());
+  double t = 0.0;  // the previous stage's burnout
+  for (std::size_t i = 0; i < r.stages.size(); ++i) {
+    StageClock k;
+    k.ignition = i == 0 ? 0.0 : t + r.stages[i].ignition_delay;
+    k.burnout = k.ignition + burn_time(r.stages[i].motor);
+    t = k.burnout;
+    out.push_back(k);
+  }
+  return out;
 }
 
-double liftoff_time(const RocketDef& r, double m0, double gravity, const Vec3& direction) {
+double last_burnout_time(const RocketDef& r) { return stage_clock(r).back().burnout; }
+
+double total_impulse(const RocketDef& r) {
+  double sum = 0.0;
+  for (const StageDef& s : r.stages) sum += total_impulse(s.motor);
+  return sum;
+}
+
+double total_propellant(const RocketDef& r) {
+  double sum = 0.0;
+  for (const StageDef& s : r.stages) sum += s.propellant_mass;
+  return sum;
+}
+
+double burnout_mass(const RocketDef& r, double m0) {
+  double m = m0;
+  for (std::size_t i = 0; i < r.stages.size(); ++i) {
+    m -= r.stages[i].propellant_mass;
+    if (i + 1 < r.stages.size()) m -= r.stages[i].dropped_mass;
+  }
+  return m;
+}
+
+double propellant_burned(const StageDef& s, double t) {
+  if (const auto* cb = std::get_if<ConstantBurn>(&s.motor)) return cb->burn_rate * std::clamp(t, 0.0, cb->burn_time);
+  const ThrustCurve& c = std::get<ThrustCurve>(s.motor);
+  return s.propellant_mass * (c.impulse_at(t) / c.total_impulse());
+}
+
+double liftoff_time(const StageDef& first, double m0, double gravity, const Vec3& direction) {
   const double w_dir = gravity * direction.y();  // weight component per kg along the launch direction
-  if (const auto* cb = std::get_if<ConstantBurn>(&r.motor)) {
+  if (const auto* cb = std::get_if<ConstantBurn>(&first.motor)) {
     const double excess0 = cb->thrust() - m0 * w_dir;
     if (excess0 > 0.0) return 0.0;
     // thrust > (m0 - m' t) g d_y once t > (m0 - T / (g d_y)) / m'
     const double t = (m0 - cb->thrust() / w_dir) / cb->burn_rate;
     return t < cb->burn_time ? t : kNever;
   }
-  const ThrustCurve& c = std::get<ThrustCurve>(r.motor);
+  const ThrustCurve& c = std::get<ThrustCurve>(first.motor);
   const double tb = c.burn_time();
-  auto excess = [&](double t) { return c.at(t, t == tb) - (m0 - propellant_burned(r, t)) * w_dir; };
+  auto excess = [&](double t) { return c.at(t, t == tb) - (m0 - propellant_burned(first, t)) * w_dir; };
   double ga = excess(0.0);
   if (ga > 0.0) return 0.0;
   for (std::size_t i = 0; i + 1 < c.time.size(); ++i) {
@@ -95,24 +132,35 @@ double liftoff_time(const RocketDef& r, double m0, double gravity, const Vec3& d
   return kNever;
 }
 
+ThrustForce::ThrustForce(RocketDef def, const Vec3& direction)
+    : def_(std::move(def)), direction_(direction), clock_(stage_clock(def_)) {}
+
 void ThrustForce::apply(const ForceInputs& in, ForceSum& sum, Diagnostics* diag) const {
   double thrust = 0.0, mass_rate = 0.0;
-  if (const auto* cb = std::get_if<ConstantBurn>(&def.motor)) {
-    if (in.t < cb->burn_time || (in.left && in.t == cb->burn_time)) {
+  // The burning stage: ignition <= t < burnout, or at a breakpoint's left limit ignition < t <= burnout.
+  for (std::size_t i = 0; i < clock_.size(); ++i) {
+    const StageClock& k = clock_[i];
+    const bool burning = in.left ? k.ignition < in.t && in.t <= k.burnout : k.ignition <= in.t && in.t < k.burnout;
+    if (!burning) continue;
+    const StageDef& s = def_.stages[i];
+    if (const auto* cb = std::get_if<ConstantBurn>(&s.motor)) {
       thrust = cb->thrust();
       mass_rate = -cb->burn_rate;
+    } else {
+      const ThrustCurve& c = std::get<ThrustCurve>(s.motor);
+      // On the stage's own clock; its burnout exactly (t - ignition may round off it).
+      const double local = in.t == k.burnout ? c.burn_time() : in.t - k.ignition;
+      thrust = c.at(local, in.left);
+      mass_rate = -s.propellant_mass * thrust / c.total_impulse();
     }
-  } else {
-    const ThrustCurve& c = std::get<ThrustCurve>(def.motor);
-    thrust = c.at(in.t, in.left);
-    mass_rate = -def.propellant_mass * thrust / c.total_impulse();
+    break;
   }
   if (diag) diag->thrust = thrust;
   if (thrust == 0.0) return;
   // Along the flight path once moving forward; along the launch direction while (nearly) still or
   // moving backwards (a rocket falling before its thrust builds up still points the way it was launched).
   const double speed = in.v.norm();
-  const Vec3 dir = speed > kStillSpeed && in.v.dot(direction) > 0.0 ? Vec3(in.v / speed) : direction;
+  const Vec3 dir = speed > kStillSpeed && in.v.dot(direction_) > 0.0 ? Vec3(in.v / speed) : direction_;
   sum.force += thrust * dir;
   sum.mass_rate += mass_rate;
 }
@@ -130,11 +178,15 @@ void add_rocket(const Problem& p, std::vector<ForceModel>& forces, std::vector<d
                 std::optional<LaunchGuide>& guide) {
   const RocketDef& r = *p.rocket;
   const Vec3 d = p.launch.direction;
-  forces.emplace_back(ThrustForce{r, d});
-  if (const auto* c = std::get_if<ThrustCurve>(&r.motor)) {
-    breakpoints.insert(breakpoints.end(), c->time.begin() + 1, c->time.end());
-  } else {
-    breakpoints.push_back(burn_time(r.motor));
+  forces.emplace_back(ThrustForce(r, d));
+  const std::vector<StageClock> clock = stage_clock(r);
+  for (std::size_t i = 0; i < r.stages.size(); ++i) {
+    const StageClock& k = clock[i];
+    if (i > 0 && k.ignition > clock[i - 1].burnout) breakpoints.push_back(k.ignition);
+    if (const auto* c = std::get_if<ThrustCurve>(&r.stages[i].motor)) {
+      for (std::size_t j = 1; j + 1 < c->time.size(); ++j) breakpoints.push_back(k.ignition + c->time[j]);
+    }
+    breakpoints.push_back(k.burnout);
   }
   LaunchGuide g;
   g.origin = p.launch.position;
@@ -142,7 +194,7 @@ void add_rocket(const Problem& p, std::vector<ForceModel>& forces, std::vector<d
   g.rail_length = r.rail_length;
   // Only a rocket at rest sits on the pad; one launched with a speed is already flying.
   const bool on_pad = r.wait_for_liftoff && p.launch.velocity.isZero();
-  g.liftoff = on_pad ? liftoff_time(r, p.body.mass, p.gravity, d) : 0.0;
+  g.liftoff = on_pad ? liftoff_time(r.stages.front(), p.body.mass, p.gravity, d) : 0.0;
   if (g.liftoff > 0.0 && g.liftoff < kNever) breakpoints.push_back(g.liftoff);
   if (g.rail_length > 0.0 || g.liftoff > 0.0) guide = g;
 }

@@ -8,21 +8,31 @@
 
 namespace traj {
 
-// Propellant burned by time t (kg).
-double propellant_burned(const RocketDef& r, double t);
+// Propellant a stage has burned t after its ignition (kg).
+double propellant_burned(const StageDef& s, double t);
 
-// The first time the rocket can leave the pad: thrust > m(t) g d_y (the weight
-// component along the launch direction). 0 when it can at ignition, infinity
-// when it never can before burnout. Needs the launch mass m0 (kg).
-double liftoff_time(const RocketDef& r, double m0, double gravity, const Vec3& direction);
+// The first time the rocket can leave the pad on its first stage: thrust >
+// m(t) g d_y (the weight component along the launch direction). 0 when it can
+// at ignition, infinity when it never can before that stage's burnout. Needs
+// the launch mass m0 (kg).
+double liftoff_time(const StageDef& first, double m0, double gravity, const Vec3& direction);
 
-// Thrust along the velocity while it has a forward component (v . d > 0),
-// else (at rest, or falling back before the thrust builds) along the launch
-// direction d; mass falls at the burn rate.
-struct ThrustForce {
-  RocketDef def;
-  Vec3 direction;  // unit launch direction
+// The burning stage's thrust along the velocity while it has a forward
+// component (v . d > 0), else (at rest, or falling back before the thrust
+// builds) along the launch direction d; mass falls at its burn rate. Between
+// a burnout and the next ignition nothing burns. (The mass a spent stage
+// takes with it at separation is a jump of the state: the tracker's.)
+class ThrustForce {
+ public:
+  ThrustForce(RocketDef def, const Vec3& direction);
   void apply(const ForceInputs& in, ForceSum& sum, Diagnostics* diag) const;
+  const RocketDef& def() const { return def_; }
+  const std::vector<StageClock>& clock() const { return clock_; }
+
+ private:
+  RocketDef def_;
+  Vec3 direction_;  // unit launch direction
+  std::vector<StageClock> clock_;
 };
 
 // The pad and the rail, applied to dx/dt after all forces are summed. It
