@@ -40,6 +40,11 @@ void check_motor_keys(const Checker& c, const StageAt& at) {
 ConstantBurn burn_of(const Checker& c, const StageAt& at) {
   const StageValues& r = *at.values;
   ConstantBurn cb;
+  const bool none = !r.burn_rate && !r.exhaust_velocity && !r.isp && !r.propellant_mass && !r.burn_time;
+  if (none && at.path != "rocket") {
+    c.fail(at.path, "give motor (a thrust curve file) or a constant burn (burn_rate, exhaust_velocity or isp, and "
+                    "propellant_mass or burn_time)");
+  }
   if (!r.burn_rate) c.fail(at.key("burn_rate"), "required (or give motor: a thrust curve file)");
   cb.burn_rate = *r.burn_rate;
   c.positive(at.key("burn_rate"), cb.burn_rate, Dim::mass_rate);
@@ -150,7 +155,7 @@ std::vector<StageAt> stage_list(const Checker& c, const RocketValues& r) {
   for (const auto& [key, given] : own) {
     if (given) {
       c.fail(fmt::format("rocket.{}", key),
-             "not used with rocket.stages (each stage gives its own motor or burn: rocket.stages[i].{})");
+             fmt::format("not used with rocket.stages (each stage gives its own motor or burn: rocket.stages[i].{})", key));
     }
   }
   if (r.stages.empty()) c.fail("rocket.stages", "must list at least one stage (from the bottom up)");
