@@ -42,6 +42,27 @@ TEST(VarierTest, DirectSettersMatchReparse) {
   EXPECT_EQ(s.name, "golf");
 }
 
+TEST(VarierTest, StageValuesAreDirectAndMatchReparse) {
+  const std::string text =
+      R"({"body":{"mass":2},"rocket":{"stages":[{"propellant_mass":4,"burn_rate":1,"exhaust_velocity":1500,"dry_mass":1},)"
+      R"({"propellant_mass":1,"burn_rate":0.5,"isp":200}]}})";
+  const std::vector<std::string> paths{"rocket.stages.0.dry_mass", "rocket.stages.1.ignition_delay",
+                                       "rocket.stages.1.propellant_mass", "rocket.stages.2.dry_mass"};
+  const Varier v(text, SourceInfo{"x.json", ""}, {}, {paths[0], paths[1], paths[2]});
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_TRUE(v.direct(i)) << paths[i];
+  Scenario s;
+  v.apply({1.5, 0.75, 1.25}, s);
+  const Scenario r =
+      reparsed(text, {{paths[0], "1.5"}, {paths[1], "0.75"}, {paths[2], "1.25"}});
+  expect_same(s.problem, r.problem);
+  EXPECT_EQ(s.problem.body.mass, 2 + 1.5 + 4 + 1.25);  // the part above + each stage's dry mass and propellant
+  EXPECT_EQ(s.problem.rocket->stages[1].ignition_delay, 0.75);
+  EXPECT_EQ(s.problem.rocket->stages[0].dropped_mass, r.problem.rocket->stages[0].dropped_mass);
+  // A stage the scenario does not have: --set's route (and its message).
+  const Varier past(text, SourceInfo{"x.json", ""}, {}, {paths[3]});
+  EXPECT_FALSE(past.direct(0));
+}
+
 TEST(VarierTest, EnglishUnitsAreConverted) {
   const std::string text = R"({"units":"english","launch":{"speed":100,"angle":10,"height":5}})";
   const Varier v(text, SourceInfo{"x.json", ""}, {}, {"launch.height", "launch.speed"});
