@@ -13,7 +13,7 @@
 namespace traj {
 namespace {
 
-// Numeric vs closed form, relative: the integrator runs at rtol = atol = 1e-10
+// Numeric vs closed form, relative: the integrator runs at its default tolerance (1e-11)
 // and each burn is integrated from its exact breakpoint, so the burnout speed
 // and height carry only the steps' error (the single-stage rocket's promise).
 constexpr double kRel = 1e-9;
