@@ -54,9 +54,9 @@ inline traj::Problem problem(double tol, traj::Method method = traj::Method::dop
   p.drag = traj::DragDef{traj::QuadraticDrag{traj::ConstantCd{kCd}}};
   p.atmosphere.constant = kAir;
   traj::RocketDef r;
-  r.motor = motor().curve;
-  r.propellant_mass = motor().propellant_mass;
-  r.motor_name = motor().name;
+  traj::StageDef stage = traj::make_stage(motor().curve, motor().propellant_mass);
+  stage.motor_name = motor().name;
+  r.stages = {stage};
   p.rocket = r;
   p.solver.method = method;
   p.solver.rtol = tol;
