@@ -2,7 +2,7 @@
 # Builds the libFuzzer targets (clang-14, ASan+UBSan) into build-fuzz/ and runs one.
 #   fuzz/run.sh TARGET [SECONDS | -runs=N] [extra libFuzzer flags...]
 # TARGET: scenario, units, cd_table, pipeline or motor (fuzz/fuzz_TARGET.cpp). Default 60 s.
-# The corpus grows in build-fuzz/corpus/TARGET (seeded from scenarios/, data/
+# The corpus grows in build-fuzz/corpus/TARGET (started from scenarios/, data/
 # and tests/bad_inputs/); crashes land in build-fuzz/artifacts/TARGET/. The
 # last lines printed are libFuzzer's final stats (stat::number_of_executed_units).
 # Reproduce a crash: build-fuzz/fuzz/fuzz_TARGET build-fuzz/artifacts/TARGET/crash-...
@@ -20,7 +20,7 @@ ninja -C "$build" "fuzz_$target" >/dev/null
 corpus="$build/corpus/$target"
 artifacts="$build/artifacts/$target"
 mkdir -p "$artifacts"
-./fuzz/seed_corpus.sh "$target" "$corpus"
+./fuzz/start_corpus.sh "$target" "$corpus"
 case "$limit" in
   -runs=*) budget=("$limit") ;;
   *) budget=("-max_total_time=$limit") ;;

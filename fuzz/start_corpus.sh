@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Seeds fuzz corpora from the repository's own inputs: scenarios/, data/ and
-# tests/bad_inputs/. Usage: fuzz/seed_corpus.sh TARGET DIR  (DIR is created;
+# tests/bad_inputs/. Usage: fuzz/start_corpus.sh TARGET DIR  (DIR is created;
 # generated corpora are not committed).
 set -euo pipefail
 cd "$(dirname "$0")/.."
