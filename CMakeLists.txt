@@ -36,6 +36,13 @@ set(TRAJ_FMT fmt::fmt-header-only)
 
 function(traj_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  # The ensemble's SIMD lanes (src/core/lanes.hpp) pass 64-byte vectors by
+  # value, whose ABI differs with and without AVX-512: GCC notes it on every
+  # such function. They are all inlined into the one function built per
+  # instruction set, so no call crosses between the two.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-psabi)
+  endif()
   if(TRAJ_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
@@ -75,6 +82,9 @@ add_library(traj::core ALIAS traj_core)
 target_include_directories(traj_core PUBLIC include PRIVATE src/core)
 target_link_libraries(traj_core PUBLIC Eigen3::Eigen)
 traj_warnings(traj_core)
+# The lanes' square roots as one vector instruction, without a call to set
+# errno (which nothing reads) for a negative argument in any lane.
+set_source_files_properties(src/core/ensemble.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 
 # --- io: scenarios, units, tables, motors, writers. The only JSON user. -----
 # The standard drag functions of data/ (README "Standard drag functions") are

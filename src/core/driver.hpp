@@ -68,97 +68,153 @@ struct DriveCounts {
   long rhs_evals = 0;  // evaluations of the system
 };
 
+// The state of one run of the loop and everything it does around a
+// stepper's attempt: the step's size and limit before it, and after it the
+// acceptance, the step-size control, the observer's events and the end of the
+// run. drive() below attempts each step on one trajectory; the ensemble
+// (ensemble.cpp) attempts the steps of kLanes trajectories at once in SIMD
+// lanes and runs each lane's own DriveLoop around them: the same loop.
+template <class Stepper, class Observer>
+class DriveLoop {
+ public:
+  DriveLoop(const Problem& p, const System& sys, Observer& observer)
+      : sd_(p.solver), sys_(sys), observer_(observer), ctl_(Stepper::control(sd_.rtol, sd_.atol)), pi_(init_pi()) {
+    x_ = make_state(p.launch.position, p.launch.velocity, p.body.mass);
+    k1_ = sys(t_, x_);
+    h_ = sd_.dt;
+    if constexpr (Stepper::kAdaptive) {
+      h_ = sd_.initial_step > 0.0 ? sd_.initial_step : driver_detail::initial_step(sys, x_, k1_, ctl_);
+      ++evals_;  // initial_step's evaluation (also counted for a user's initial_step, as before the loops merged)
+    }
+    done_ = observer.starts_on_target();
+  }
+
+  // Before an attempt: false when the run is over; otherwise the step to
+  // attempt is from (t(), x(), k1()) by hs(), ending on a breakpoint when on_breakpoint().
+  bool prepare() {
+    if (done_ || stopped_) return false;
+    if (t_ >= sd_.max_time) return stop(Status::max_time);
+    if (steps_ >= sd_.max_steps) return stop(Status::max_steps);
+    lim_ = driver_detail::step_limit(sys_, sd_, t_);
+    clipped_ = h_ >= lim_ - t_;
+    hs_ = clipped_ ? lim_ - t_ : h_;
+    // A step ending on a breakpoint sees the left limit there (the burn up to burnout).
+    on_breakpoint_ = clipped_ && lim_ < sd_.max_time;
+    return true;
+  }
+
+  double t() const { return t_; }
+  const StateVec& x() const { return x_; }
+  const StateVec& k1() const { return k1_; }
+  double hs() const { return hs_; }
+  double limit() const { return lim_; }
+  bool on_breakpoint() const { return on_breakpoint_; }
+  const StepControl& control() const { return ctl_; }
+
+  // After the attempt of the step prepare() set: its error norm `en`, x1 =
+  // x(t + hs) and k_end = f(t + hs, x1); build(seg) writes the step's dense
+  // output into seg (called only when an event or an output sample needs it).
+  template <class Build>
+  [[gnu::always_inline]] inline void after(double en, const StateVec& x1, const StateVec& k_end, Build&& build) {
+    evals_ += Stepper::kEvalsPerStep;
+    const double hs = hs_;
+    if (!std::isfinite(en) || !x1.allFinite()) {
+      // An adaptive method retries smaller; a fixed step has no smaller one to try.
+      // (!(hs > min_step) is also true for a NaN step: a non-finite derivative at the start.)
+      if (!Stepper::kAdaptive || !(hs > sd_.min_step)) {
+        stop(Status::non_finite);
+        return;
+      }
+      h_ = hs * ctl_.fac_min;
+      return;
+    }
+    if constexpr (Stepper::kAdaptive) {
+      if (en > 1.0) {  // rejected: retry smaller
+        h_ = pi_.next(hs, en, false);
+        if (!(h_ >= sd_.min_step)) stop(Status::step_underflow);
+        return;
+      }
+    }
+    double t1 = clipped_ ? lim_ : t_ + hs;
+    if (!(t1 > t_)) {  // the step is below the resolution of t (h < ulp(t)): no progress is possible
+      stop(Status::step_underflow);
+      return;
+    }
+    bool built = false;
+    auto dense = [&]() -> const DenseSegment& {
+      if (!built) {
+        build(seg_);
+        evals_ += Stepper::kDenseEvals;
+        built = true;
+      }
+      return seg_;
+    };
+    ++steps_;
+    StateVec x1c = x1;
+    done_ = observer_.step(t_, t1, x_, x1, k_end, dense);
+    // An event inside the step that changed the system (a deployment) ends the step on it.
+    const bool cut = !done_ && observer_.cut(t1, x1c);
+    if constexpr (Stepper::kAdaptive) {
+      const double h_next = pi_.next(hs, en, true);
+      h_ = clipped_ ? std::max(h_, h_next) : h_next;
+    }
+    t_ = t1;
+    x_ = x1c;
+    if (on_breakpoint_ || cut) {
+      k1_ = sys_(t_, x_);  // the derivative jumps at a breakpoint: FSAL does not carry over
+      ++evals_;
+    } else {
+      k1_ = k_end;
+    }
+  }
+
+  // The run is over (prepare() returned false): tells the observer why, when it has not ended the run itself.
+  DriveCounts finish() {
+    if (!done_) observer_.finish(why_, t_, x_);
+    return {steps_, evals_};
+  }
+
+ private:
+  PiController init_pi() {
+    if (sd_.initial_step > 0.0) ctl_.fac_max_first = ctl_.fac_max;  // the user's first step is not a guess
+    return PiController(ctl_);
+  }
+  bool stop(Status why) {
+    why_ = why;
+    stopped_ = true;
+    return false;
+  }
+
+  const SolverDef& sd_;
+  const System& sys_;
+  Observer& observer_;
+  StepControl ctl_;
+  PiController pi_;
+  DenseSegment seg_;
+  double t_ = 0.0, h_ = 0.0, hs_ = 0.0, lim_ = 0.0;
+  StateVec x_, k1_;
+  long evals_ = 1, steps_ = 0;
+  bool clipped_ = false, on_breakpoint_ = false, done_ = false, stopped_ = false;
+  Status why_ = Status::max_time;
+};
+
 // Integrates p from its launch state with Stepper until the observer reports
 // the end of the run, or max_time, max_steps, step-size underflow or a
 // non-finite state ends it (then observer.finish(why, t, x)).
 template <class Stepper, class Observer>
 DriveCounts drive(const Problem& p, const System& sys, Observer& observer) {
-  using namespace driver_detail;
-  const SolverDef& sd = p.solver;
-  StepControl ctl = Stepper::control(sd.rtol, sd.atol);
-  if (sd.initial_step > 0.0) ctl.fac_max_first = ctl.fac_max;  // the user's first step is not a guess
-  PiController pi(ctl);
+  DriveLoop<Stepper, Observer> loop(p, sys, observer);
   Stepper stepper;
-  DenseSegment seg;
-
-  double t = 0.0;
-  StateVec x = make_state(p.launch.position, p.launch.velocity, p.body.mass);
-  StateVec k1 = sys(t, x), x1, k_end;
-  long evals = 1, steps = 0;
-  double h = sd.dt;
-  if constexpr (Stepper::kAdaptive) {
-    h = sd.initial_step > 0.0 ? sd.initial_step : initial_step(sys, x, k1, ctl);
-    ++evals;  // initial_step's evaluation (also counted for a user's initial_step, as before the loops merged)
+  StateVec x1, k_end;
+  while (loop.prepare()) {
+    const double t = loop.t(), hs = loop.hs();
+    const double en = loop.on_breakpoint()
+                          ? stepper.attempt(driver_detail::left_at(sys, loop.limit()), t, loop.x(), loop.k1(), hs,
+                                            x1, k_end, loop.control())
+                          : stepper.attempt(sys, t, loop.x(), loop.k1(), hs, x1, k_end, loop.control());
+    loop.after(en, x1, k_end, [&](DenseSegment& seg) { stepper.dense(sys, t, hs, loop.x(), x1, seg); });
   }
-  Status why = Status::max_time;
-  bool done = observer.starts_on_target();
-  while (!done) {
-    if (t >= sd.max_time) break;
-    if (steps >= sd.max_steps) {
-      why = Status::max_steps;
-      break;
-    }
-    const double lim = step_limit(sys, sd, t);
-    const bool clipped = h >= lim - t;
-    const double hs = clipped ? lim - t : h;
-    // A step ending on a breakpoint sees the left limit there (the burn up to burnout).
-    const bool on_breakpoint = clipped && lim < sd.max_time;
-    const double en = on_breakpoint ? stepper.attempt(left_at(sys, lim), t, x, k1, hs, x1, k_end, ctl)
-                                    : stepper.attempt(sys, t, x, k1, hs, x1, k_end, ctl);
-    evals += Stepper::kEvalsPerStep;
-    if (!std::isfinite(en) || !x1.allFinite()) {
-      // An adaptive method retries smaller; a fixed step has no smaller one to try.
-      // (!(hs > min_step) is also true for a NaN step: a non-finite derivative at the start.)
-      if (!Stepper::kAdaptive || !(hs > sd.min_step)) {
-        why = Status::non_finite;
-        break;
-      }
-      h = hs * ctl.fac_min;
-      continue;
-    }
-    if constexpr (Stepper::kAdaptive) {
-      if (en > 1.0) {  // rejected: retry smaller
-        h = pi.next(hs, en, false);
-        if (!(h >= sd.min_step)) {
-          why = Status::step_underflow;
-          break;
-        }
-        continue;
-      }
-    }
-    double t1 = clipped ? lim : t + hs;
-    if (!(t1 > t)) {  // the step is below the resolution of t (h < ulp(t)): no progress is possible
-      why = Status::step_underflow;
-      break;
-    }
-    bool built = false;
-    auto dense = [&]() -> const DenseSegment& {
-      if (!built) {
-        stepper.dense(sys, t, hs, x, x1, seg);
-        evals += Stepper::kDenseEvals;
-        built = true;
-      }
-      return seg;
-    };
-    ++steps;
-    done = observer.step(t, t1, x, x1, k_end, dense);
-    // An event inside the step that changed the system (a deployment) ends the step on it.
-    const bool cut = !done && observer.cut(t1, x1);
-    if constexpr (Stepper::kAdaptive) {
-      const double h_next = pi.next(hs, en, true);
-      h = clipped ? std::max(h, h_next) : h_next;
-    }
-    t = t1;
-    x = x1;
-    if (on_breakpoint || cut) {
-      k1 = sys(t, x);  // the derivative jumps at a breakpoint: FSAL does not carry over
-      ++evals;
-    } else {
-      k1 = k_end;
-    }
-  }
-  if (!done) observer.finish(why, t, x);
-  return {steps, evals};
+  return loop.finish();
 }
 
 }  // namespace traj

@@ -5,6 +5,7 @@
 
 #include "force_model.hpp"
 #include "methods.hpp"
+#include "solve_detail.hpp"
 #include "tracker.hpp"
 #include "traj/flight_time.hpp"
 #include "traj/spin_drift.hpp"
@@ -114,7 +115,12 @@ Summary integrate(const Problem& p, double interval, const SampleSink& sink, con
   const StateVec x0 = make_state(p.launch.position, p.launch.velocity, p.body.mass);
   Tracker tr(p, sys, interval, sink, x0, grid, rows);
   const DriveCounts n = drive_method(p, sys, tr);
-  Summary s = tr.summary();
+  Summary s = std::move(tr.summary());
+  complete_numeric(p, n, s);
+  return s;
+}
+
+void complete_numeric(const Problem& p, const DriveCounts& n, Summary& s) {
   s.steps = n.steps;
   s.rhs_evals = n.rhs_evals;
   s.terminal_velocity = terminal_for(p);
@@ -124,20 +130,23 @@ Summary integrate(const Problem& p, double interval, const SampleSink& sink, con
   }
   s.stability_factor = stability_factor(p);
   if (s.impact) s.spin_drift = spin_drift_at(p, s.impact->t);  // at the impact, when there is one
-  return s;
 }
 
 Summary solve(const Problem& p, const SolveOptions& opt, const SampleSink& sink, const DownrangeGrid& grid,
               const DownrangeSink& rows) {
   Summary s = closed_form_applies(p) && !opt.force_numeric ? VacuumFlight(p).run(opt.interval, sink, grid, rows)
                                                             : integrate(p, opt.interval, sink, grid, rows);
+  complete_solve(p, s);
+  return s;
+}
+
+void complete_solve(const Problem& p, Summary& s) {
   flag_overflow(s);
   if (p.rocket && p.rocket->track_spent_stages && s.rocket) track_spent_stages(p, s);
   if (s.solver == "analytic") {  // the closed form's events: its apex and impact
     if (s.apex) s.events.push_back({"apogee", s.apex});
     if (s.impact) s.events.push_back({"impact", s.impact});
   }
-  return s;
 }
 
 }  // namespace traj

@@ -8,11 +8,47 @@
 
 #include "integrators/dense.hpp"
 #include "integrators/step_control.hpp"
+#include "lanes.hpp"
 #include "traj/vec.hpp"
 
 namespace traj {
 
-struct Dop853 {
+// The error norm of a DOP853 step: err5^2 / sqrt(err5^2 + 0.01 err3^2) with RMS
+// norms scaled by atol + rtol max(|x|, |x1|), times |h| (both estimates carry
+// a factor h, applied once to the combined norm); <= 1 accepts.
+inline double dop853_error(double h, const StateVec& x, const StateVec& x1, const StateVec& e5, const StateVec& e3,
+                           const StepControl& c) {
+  const StateVec inv_scale = ((x.cwiseAbs().cwiseMax(x1.cwiseAbs()) * c.rtol).array() + c.atol).inverse();
+  const double s5 = e5.cwiseProduct(inv_scale).squaredNorm();
+  const double s3 = e3.cwiseProduct(inv_scale).squaredNorm();
+  const double den = s5 + 0.01 * s3;
+  if (den <= 0.0) return 0.0;
+  return std::fabs(h) * s5 / std::sqrt(static_cast<double>(kStateDim) * den);
+}
+
+// Tolerances of each lane of an ensemble (src/core/ensemble.cpp).
+struct LaneControl {
+  Lanes rtol = 0.0, atol = 0.0;
+};
+
+// The same norm for each lane.
+inline Lanes dop853_error(Lanes h, const LaneState& x, const LaneState& x1, const LaneState& e5, const LaneState& e3,
+                          const LaneControl& c) {
+  Lanes s5 = 0.0, s3 = 0.0;
+  for (int i = 0; i < 8; ++i) {
+    const Lanes inv_scale = 1.0 / (lane_max(lane_abs(x[i]), lane_abs(x1[i])) * c.rtol + c.atol);
+    const Lanes a = e5[i] * inv_scale, b = e3[i] * inv_scale;
+    s5 += a * a;
+    s3 += b * b;
+  }
+  const Lanes den = s5 + 0.01 * s3;
+  return select(den <= 0.0, Lanes(0.0), lane_abs(h) * s5 / lane_sqrt(static_cast<double>(kStateDim) * den));
+}
+
+// S: the state, StateVec (one trajectory) or LaneState (kLanes of them in
+// SIMD lanes: the same stages, each lane with its own t, h and tolerances).
+template <class S = StateVec>
+struct Dop853T {
   static constexpr const char* kDescription =
       "Dormand-Prince 8(5,3), adaptive, 8th order, 7th-order dense output (3 extra evaluations, on demand)";
   static constexpr bool kAdaptive = true;
@@ -115,46 +151,39 @@ struct Dop853 {
   // eighth-order solution x1 and k13 = f(t + h, x1); returns the DOP853
   // error norm err5^2 / sqrt(err5^2 + 0.01 err3^2) (RMS norms scaled by
   // atol + rtol max(|x|, |x1|)); <= 1 accepts.
-  template <class Sys>
-  double attempt(const Sys& f, double t, const StateVec& x, const StateVec& k1, double h, StateVec& x1,
-                 StateVec& k13, const StepControl& c) {
+  template <class Sys, class T, class Control>
+  T attempt(const Sys& f, T t, const S& x, const S& k1, T h, S& x1, S& k13, const Control& c) {
     // Each stage point is (x + h * older stages) + (h a_ij) * newest stage:
     // the newest derivative enters last, outside the sum, so only one
     // multiply-add waits for it (the stages form a dependency chain).
     k1_ = k1;
-    const StateVec k2 = f(t + c2 * h, StateVec(x + (h * a21) * k1));
-    const StateVec k3 = f(t + c3 * h, StateVec((x + (h * a31) * k1) + (h * a32) * k2));
-    const StateVec k4 = f(t + c4 * h, StateVec((x + (h * a41) * k1) + (h * a43) * k3));
-    const StateVec k5 = f(t + c5 * h, StateVec((x + h * (a51 * k1 + a53 * k3)) + (h * a54) * k4));
-    k6_ = f(t + c6 * h, StateVec((x + h * (a61 * k1 + a64 * k4)) + (h * a65) * k5));
-    k7_ = f(t + c7 * h, StateVec((x + h * (a71 * k1 + a74 * k4 + a75 * k5)) + (h * a76) * k6_));
-    k8_ = f(t + c8 * h, StateVec((x + h * (a81 * k1 + a84 * k4 + a85 * k5 + a86 * k6_)) + (h * a87) * k7_));
-    k9_ = f(t + c9 * h, StateVec((x + h * (a91 * k1 + a94 * k4 + a95 * k5 + a96 * k6_ + a97 * k7_)) +
+    const S k2 = f(t + c2 * h, S(x + (h * a21) * k1));
+    const S k3 = f(t + c3 * h, S((x + (h * a31) * k1) + (h * a32) * k2));
+    const S k4 = f(t + c4 * h, S((x + (h * a41) * k1) + (h * a43) * k3));
+    const S k5 = f(t + c5 * h, S((x + h * (a51 * k1 + a53 * k3)) + (h * a54) * k4));
+    k6_ = f(t + c6 * h, S((x + h * (a61 * k1 + a64 * k4)) + (h * a65) * k5));
+    k7_ = f(t + c7 * h, S((x + h * (a71 * k1 + a74 * k4 + a75 * k5)) + (h * a76) * k6_));
+    k8_ = f(t + c8 * h, S((x + h * (a81 * k1 + a84 * k4 + a85 * k5 + a86 * k6_)) + (h * a87) * k7_));
+    k9_ = f(t + c9 * h, S((x + h * (a91 * k1 + a94 * k4 + a95 * k5 + a96 * k6_ + a97 * k7_)) +
                                  (h * a98) * k8_));
-    k10_ = f(t + c10 * h, StateVec((x + h * (a101 * k1 + a104 * k4 + a105 * k5 + a106 * k6_ + a107 * k7_ +
+    k10_ = f(t + c10 * h, S((x + h * (a101 * k1 + a104 * k4 + a105 * k5 + a106 * k6_ + a107 * k7_ +
                                              a108 * k8_)) +
                                    (h * a109) * k9_));
-    k11_ = f(t + c11 * h, StateVec((x + h * (a111 * k1 + a114 * k4 + a115 * k5 + a116 * k6_ + a117 * k7_ +
+    k11_ = f(t + c11 * h, S((x + h * (a111 * k1 + a114 * k4 + a115 * k5 + a116 * k6_ + a117 * k7_ +
                                              a118 * k8_ + a119 * k9_)) +
                                    (h * a1110) * k10_));
-    k12_ = f(t + h, StateVec((x + h * (a121 * k1 + a124 * k4 + a125 * k5 + a126 * k6_ + a127 * k7_ +
+    k12_ = f(t + h, S((x + h * (a121 * k1 + a124 * k4 + a125 * k5 + a126 * k6_ + a127 * k7_ +
                                        a128 * k8_ + a129 * k9_ + a1210 * k10_)) +
                              (h * a1211) * k11_));
-    const StateVec incr = b1 * k1 + b6 * k6_ + b7 * k7_ + b8 * k8_ + b9 * k9_ + b10 * k10_ +
+    const S incr = b1 * k1 + b6 * k6_ + b7 * k7_ + b8 * k8_ + b9 * k9_ + b10 * k10_ +
                           b11 * k11_ + b12 * k12_;
     x1 = x + h * incr;
-    // Both estimates carry a factor h, applied once to the combined norm.
-    const StateVec e5 = er1 * k1 + er6 * k6_ + er7 * k7_ + er8 * k8_ + er9 * k9_ + er10 * k10_ +
-                        er11 * k11_ + er12 * k12_;
-    const StateVec e3 = incr - bhh1 * k1 - bhh2 * k9_ - bhh3 * k12_;
-    const StateVec inv_scale = ((x.cwiseAbs().cwiseMax(x1.cwiseAbs()) * c.rtol).array() + c.atol).inverse();
-    const double s5 = e5.cwiseProduct(inv_scale).squaredNorm();
-    const double s3 = e3.cwiseProduct(inv_scale).squaredNorm();
+    const S e5 = er1 * k1 + er6 * k6_ + er7 * k7_ + er8 * k8_ + er9 * k9_ + er10 * k10_ + er11 * k11_ +
+                 er12 * k12_;
+    const S e3 = incr - bhh1 * k1 - bhh2 * k9_ - bhh3 * k12_;
     k13 = f(t + h, x1);
     k13_ = k13;
-    const double den = s5 + 0.01 * s3;
-    if (den <= 0.0) return 0.0;
-    return std::fabs(h) * s5 / std::sqrt(static_cast<double>(kStateDim) * den);
+    return dop853_error(h, x, x1, e5, e3, c);
   }
 
   // Seventh-order dense output of the last step (call after an accepted
@@ -271,8 +300,26 @@ struct Dop853 {
     return c;
   }
 
+  // Lane l's stages into a one-trajectory stepper, for the dense output of
+  // that lane's step (S = LaneState).
+  void copy_lane(int l, Dop853T<StateVec>& out) const {
+    out.k1_ = k1_.lane(l);
+    out.k6_ = k6_.lane(l);
+    out.k7_ = k7_.lane(l);
+    out.k8_ = k8_.lane(l);
+    out.k9_ = k9_.lane(l);
+    out.k10_ = k10_.lane(l);
+    out.k11_ = k11_.lane(l);
+    out.k12_ = k12_.lane(l);
+    out.k13_ = k13_.lane(l);
+  }
+
  private:
-  StateVec k1_, k6_, k7_, k8_, k9_, k10_, k11_, k12_, k13_;
+  template <class>
+  friend struct Dop853T;
+  S k1_, k6_, k7_, k8_, k9_, k10_, k11_, k12_, k13_;
 };
+
+using Dop853 = Dop853T<>;
 
 }  // namespace traj
