@@ -24,6 +24,7 @@
 #include "traj/io/error.hpp"
 #include "traj/io/samples.hpp"
 #include "traj/io/writers.hpp"
+#include "traj/ensemble.hpp"
 #include "traj/random.hpp"
 #include "traj/stats.hpp"
 #include "vary.hpp"
@@ -224,13 +225,16 @@ int merge(const McOptions& o) {
   return warnings.exit_code();
 }
 
+// A block of consecutive samples: the unit of work of a thread, solved
+// together (traj/ensemble.hpp: in SIMD lanes where the scenario allows).
+constexpr std::uint64_t kBlock = 256;
 struct Draw {
-  std::uint64_t sample = 0;
+  std::uint64_t first = 0, count = 0;
 };
 struct Drawn {
-  std::string text;  // the per-sample record, when --samples-out is given
-  io::SampleRecord rec;
-  std::string failed;  // the warning line of an invalid draw ("" otherwise)
+  std::string text;  // the block's per-sample records, when --samples-out is given
+  std::vector<io::SampleRecord> recs;
+  std::vector<std::string> failed;  // the warning line of each invalid draw ("" otherwise)
 };
 
 int run(const McOptions& o) {
@@ -271,65 +275,88 @@ int run(const McOptions& o) {
   std::uint64_t next = shard.begin(o.samples);
   auto produce = [&](Draw& d) {
     if (next >= last) return false;
-    d.sample = next++;
+    d.first = next;
+    d.count = std::min(kBlock, last - next);
+    next += d.count;
     return true;
   };
   const std::string units(io::to_string(base.units));
   Warnings warnings("samples");
   warnings.settings(base);
+  const SolveOptions solve_options = o.input.options_for(base, 0.0);  // --solver, solver.numeric
   auto work = [&](const Draw& d, Drawn& out) {
-    thread_local io::Scenario s;
-    io::SampleRecord& r = out.rec;
-    r.sample = d.sample;
-    r.units = units;
-    r.values.resize(params.size());
-    for (std::size_t p = 0; p < params.size(); ++p) {
-      const Uncertain& u = params[p];
-      r.values[p] = u.normal ? u.a + u.b * counter_normal(o.seed, d.sample, p)
-                             : u.a + (u.b - u.a) * (counter_uniform(o.seed, d.sample, 2 * p) - 0x1.0p-53);
+    thread_local std::vector<io::Scenario> scen;
+    thread_local std::vector<Problem> problems;
+    thread_local std::vector<Summary> sums;
+    thread_local std::vector<std::size_t> solved;  // the block's samples that drew a valid scenario
+    const auto n = static_cast<std::size_t>(d.count);
+    scen.resize(n);
+    out.recs.resize(n);
+    out.failed.assign(n, std::string());
+    problems.clear();
+    solved.clear();
+    for (std::size_t k = 0; k < n; ++k) {
+      io::SampleRecord& r = out.recs[k];
+      r.sample = d.first + k;
+      r.units = units;
+      r.values.resize(params.size());
+      for (std::size_t p = 0; p < params.size(); ++p) {
+        const Uncertain& u = params[p];
+        r.values[p] = u.normal ? u.a + u.b * counter_normal(o.seed, r.sample, p)
+                               : u.a + (u.b - u.a) * (counter_uniform(o.seed, r.sample, 2 * p) - 0x1.0p-53);
+      }
+      r.error.clear();
+      r.range = r.drift = r.apex = r.time_of_flight = r.impact_speed = r.impact_x = r.impact_z = kUndefined;
+      try {
+        varier.apply(r.values, scen[k]);
+        problems.push_back(scen[k].problem);
+        solved.push_back(k);
+      } catch (const io::InputError& e) {
+        r.status = "error";
+        r.error = fmt::format("sample {}: {}", r.sample, e.what());
+        out.failed[k] = fmt::format("sample {} ({}): {}", r.sample, describe_values(paths, r.values), e.what());
+      }
     }
-    r.error.clear();
-    out.failed.clear();
-    r.range = r.drift = r.apex = r.time_of_flight = r.impact_speed = r.impact_x = r.impact_z = kUndefined;
-    try {
-      varier.apply(r.values, s);
-      SolveOptions so = o.input.options_for(s, 0.0);
-      so.interval = 0.0;
-      const Summary sum = solve(s.problem, so, nullptr);
-      warnings.result(s, sum);
-      const auto len = [&](double m) { return io::from_si(m, io::Dim::length, s.units); };
+    sums.resize(problems.size());
+    solve_many(problems, sums, solve_options);
+    for (std::size_t j = 0; j < solved.size(); ++j) {
+      const io::Scenario& sc = scen[solved[j]];
+      const Summary& sum = sums[j];
+      io::SampleRecord& r = out.recs[solved[j]];
+      warnings.result(sc, sum);
+      const auto len = [&](double m) { return io::from_si(m, io::Dim::length, sc.units); };
       r.status = std::string(to_string(sum.status));
       if (sum.apex) r.apex = len(sum.apex->x[1]);
       if (sum.impact) {  // only a sample that reached the target plane has the impact's figures
-        const Vec3 off = position(sum.impact->x) - s.problem.launch.position;
+        const Vec3 off = position(sum.impact->x) - sc.problem.launch.position;
         r.range = len(sum.range.value_or(kUndefined));
         r.drift = len(off.z());
         r.time_of_flight = sum.time_of_flight.value_or(kUndefined);
-        r.impact_speed = io::from_si(velocity(sum.impact->x).norm(), io::Dim::speed, s.units);
+        r.impact_speed = io::from_si(velocity(sum.impact->x).norm(), io::Dim::speed, sc.units);
         r.impact_x = len(off.x());
         r.impact_z = len(off.z());
       }
-    } catch (const io::InputError& e) {
-      r.status = "error";
-      r.error = fmt::format("sample {}: {}", d.sample, e.what());
-      out.failed = fmt::format("sample {} ({}): {}", d.sample, describe_values(paths, r.values), e.what());
     }
     out.text.clear();
     if (samples_out) {
-      if (json_samples) {
-        io::append_sample_json(out.text, r, paths);
-      } else {
-        io::append_sample_csv(out.text, r);
+      for (const io::SampleRecord& r : out.recs) {
+        if (json_samples) {
+          io::append_sample_json(out.text, r, paths);
+        } else {
+          io::append_sample_csv(out.text, r);
+        }
       }
     }
   };
   McStatistics stats(count);
   Progress progress(static_cast<std::size_t>(count));
   auto consume = [&](Drawn& d) {  // in sample order, so the lines shown are the first failures
-    if (!d.failed.empty()) warnings.failed(d.failed);
-    progress.tick();
+    for (std::size_t k = 0; k < d.recs.size(); ++k) {
+      if (!d.failed[k].empty()) warnings.failed(d.failed[k]);
+      progress.tick();
+      stats.add(d.recs[k]);
+    }
     if (samples_out) samples_out->write(d.text);
-    stats.add(d.rec);
   };
   ordered_parallel<Draw, Drawn>(resolve_jobs(o.jobs), produce, work, consume);
   progress.finish();

@@ -146,7 +146,8 @@ class Lanes8 {
 
 }  // namespace
 
-void solve_many(std::span<const Problem> problems, std::span<Summary> summaries) {
+void solve_many(std::span<const Problem> problems, std::span<Summary> summaries, const SolveOptions& opt) {
+  const SolveOptions one{0.0, opt.force_numeric};
   std::vector<std::size_t> queue;
   std::optional<LaneForces> forces;
   for (std::size_t i = 0; i < problems.size(); ++i) {
@@ -155,7 +156,7 @@ void solve_many(std::span<const Problem> problems, std::span<Summary> summaries)
       if (!forces) forces.emplace(p);
       queue.push_back(i);
     } else {
-      summaries[i] = solve(p, SolveOptions{}, nullptr);
+      summaries[i] = solve(p, one, nullptr);
     }
   }
   if (!queue.empty()) Lanes8(problems, summaries, queue, *forces).run();
