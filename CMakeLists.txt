@@ -83,8 +83,11 @@ target_include_directories(traj_core PUBLIC include PRIVATE src/core)
 target_link_libraries(traj_core PUBLIC Eigen3::Eigen)
 traj_warnings(traj_core)
 # The lanes' square roots as one vector instruction, without a call to set
-# errno (which nothing reads) for a negative argument in any lane.
-set_source_files_properties(src/core/ensemble.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+# errno (which nothing reads) for a negative argument in any lane; and no
+# fused multiply-adds where the instruction set has them, so each lane
+# computes what the one-trajectory code (built for the baseline, which has
+# none) computes, to the last bit.
+set_source_files_properties(src/core/ensemble.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off")
 
 # --- io: scenarios, units, tables, motors, writers. The only JSON user. -----
 # The standard drag functions of data/ (README "Standard drag functions") are

@@ -31,12 +31,14 @@ struct SweepOptions {
   bool header_units = false;
 };
 
+// A block of consecutive grid points: a thread's unit of work, solved together.
+constexpr std::size_t kBlock = 256;
 struct Point {
-  std::size_t index = 0;
+  std::size_t first = 0, count = 0;
 };
 struct Row {
   std::string text;
-  std::string failed;  // the warning line of a point that failed ("" for a summary)
+  std::vector<std::string> failed;  // the warning line of each point that failed ("" for a summary)
 };
 
 int run(const SweepOptions& o) {
@@ -65,26 +67,30 @@ int run(const SweepOptions& o) {
   Progress progress(total);
   auto produce = [&](Point& p) {
     if (next == last) return false;
-    p.index = next++;
+    p.first = next;
+    p.count = std::min(kBlock, last - next);
+    next += p.count;
     return true;
   };
   auto work = [&](const Point& p, Row& r) {
-    thread_local std::vector<double> values;
-    thread_local io::Scenario scratch;
-    grid.point(p.index, values);
+    thread_local std::vector<std::vector<double>> values;
+    thread_local std::vector<std::string> errors;
+    values.resize(p.count);
+    for (std::size_t k = 0; k < p.count; ++k) grid.point(p.first + k, values[k]);
     r.text.clear();
-    thread_local std::string error;
-    Summary sum;
-    r.failed.clear();
-    if (summarize_point(r.text, varier, o.input, values, p.index, csv, &sum, scratch, error)) {
-      warnings.result(scratch, sum);
-    } else {
-      r.failed = fmt::format("grid point {} ({}): {}", p.index, describe_values(paths, values), error);
+    summarize_points(r.text, varier, o.input, values, p.first, csv, warnings, errors);
+    r.failed.assign(p.count, std::string());
+    for (std::size_t k = 0; k < p.count; ++k) {
+      if (!errors[k].empty()) {
+        r.failed[k] = fmt::format("grid point {} ({}): {}", p.first + k, describe_values(paths, values[k]), errors[k]);
+      }
     }
   };
   auto consume = [&](Row& r) {  // in grid order, so the lines shown are the first failures
-    if (!r.failed.empty()) warnings.failed(r.failed);
-    progress.tick();
+    for (const std::string& f : r.failed) {
+      if (!f.empty()) warnings.failed(f);
+      progress.tick();
+    }
     out.write(r.text);
   };
   ordered_parallel<Point, Row>(resolve_jobs(o.jobs), produce, work, consume);

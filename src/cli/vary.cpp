@@ -1,5 +1,7 @@
 #include "vary.hpp"
 
+#include "traj/ensemble.hpp"
+
 #include "traj/io/columns.hpp"
 
 #include <algorithm>
@@ -197,36 +199,51 @@ std::string describe_values(const std::vector<std::string>& paths, const std::ve
   return out;
 }
 
-bool summarize_point(std::string& out, const io::Varier& v, const ScenarioInput& in, const std::vector<double>& values,
-                     std::size_t index, bool csv, Summary* sum_out, io::Scenario& s, std::string& error) {
-  error.clear();
-  try {
-    v.apply(values, s);
-  } catch (const io::InputError& e) {
-    error = e.what();
-  }
-  if (error.empty()) {
-    SolveOptions so = in.options_for(s, 0.0);
-    so.interval = 0.0;
-    const Summary sum = solve(s.problem, so, nullptr);
-    if (sum_out) *sum_out = sum;
-    if (csv) {
-      append_value_fields(out, values);
-      io::append_summary_csv(out, s, sum);
-    } else {
-      io::append_summary_json(out, s, sum, v.paths(), values);
+void summarize_points(std::string& out, const io::Varier& v, const ScenarioInput& in,
+                      const std::vector<std::vector<double>>& values, std::size_t first, bool csv, Warnings& warnings,
+                      std::vector<std::string>& errors) {
+  thread_local std::vector<io::Scenario> scen;
+  thread_local std::vector<Problem> problems;
+  thread_local std::vector<Summary> sums;
+  const std::size_t n = values.size();
+  scen.resize(n);
+  errors.assign(n, std::string());
+  problems.clear();
+  for (std::size_t k = 0; k < n; ++k) {
+    try {
+      v.apply(values[k], scen[k]);
+      problems.push_back(scen[k].problem);
+    } catch (const io::InputError& e) {
+      errors[k] = e.what();
     }
-    return true;
   }
-  if (csv) {
-    append_value_fields(out, values);
-    io::BatchEntry e;
-    e.error = error;
-    io::append_error_csv(out, e);
-  } else {
-    io::append_point_error_json(out, v.paths(), values, index, error);
+  // Every point has the base scenario's solver settings (a bool is no number --vary could change).
+  SolveOptions so = in.options_for(v.base(), 0.0);
+  sums.resize(problems.size());
+  solve_many(problems, sums, so);
+  std::size_t j = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (errors[k].empty()) {
+      const io::Scenario& s = scen[k];
+      const Summary& sum = sums[j++];
+      warnings.result(s, sum);
+      if (csv) {
+        append_value_fields(out, values[k]);
+        io::append_summary_csv(out, s, sum);
+      } else {
+        io::append_summary_json(out, s, sum, v.paths(), values[k]);
+      }
+      continue;
+    }
+    if (csv) {
+      append_value_fields(out, values[k]);
+      io::BatchEntry e;
+      e.error = errors[k];
+      io::append_error_csv(out, e);
+    } else {
+      io::append_point_error_json(out, v.paths(), values[k], first + k, errors[k]);
+    }
   }
-  return false;
 }
 
 }  // namespace traj::cli

@@ -49,9 +49,13 @@ void append_value_fields(std::string& out, const std::vector<double>& values);
 // "launch.angle=91.2, wind.speed=-0.5": the varied values of a point or sample, for its warning line.
 std::string describe_values(const std::vector<std::string>& paths, const std::vector<double>& values);
 
-// Runs and formats one varied point: a summary row/line or an error record.
-// Returns false when the point is invalid (the record says why, and so does `error`).
-bool summarize_point(std::string& out, const io::Varier& v, const ScenarioInput& in, const std::vector<double>& values,
-                     std::size_t index, bool csv, Summary* sum_out, io::Scenario& scratch, std::string& error);
+// Runs and formats a block of varied points (values[k] is point first + k),
+// solved together (traj/ensemble.hpp: in SIMD lanes where the scenario
+// allows): a summary row/line or an error record each, in order; each run
+// goes to warnings.result. errors[k] says why point first + k is invalid
+// ("" when it ran).
+void summarize_points(std::string& out, const io::Varier& v, const ScenarioInput& in,
+                      const std::vector<std::vector<double>>& values, std::size_t first, bool csv, Warnings& warnings,
+                      std::vector<std::string>& errors);
 
 }  // namespace traj::cli

@@ -88,12 +88,8 @@ System::System(const Problem& p)
   }
   if (p.has_coriolis()) forces_.emplace_back(CoriolisForce(*p.earth));
   std::sort(breakpoints_.begin(), breakpoints_.end());
-  // Fast path, decided once: plain drag (and a constant-C_L lift) as the only
-  // forces, in constant air and a uniform wind, on a non-rotating Earth.
   const auto* cl = p.spin ? std::get_if<ConstantCl>(&p.spin->model) : nullptr;
-  const bool lift_ok = !p.spin || (cl && p.spin->rate != 0.0 && p.body.area > 0.0);
-  if (p.drag && p.recovery.empty() && !guide_ && !p.rocket && !p.mass_rate && lift_ok && constant_air_ &&
-      !wind_varies_ && !p.has_coriolis()) {
+  if (plain_drag(p)) {
     if (const auto* lin = std::get_if<LinearDrag>(&p.drag->model)) {
       fast_ = Fast::drag;
       lin_ = lin->k * cd_scale_;
@@ -110,6 +106,20 @@ System::System(const Problem& p)
               p.spin->axis;
     }
   }
+}
+
+bool System::plain_drag(const Problem& p) {
+  // Plain drag (and a constant-C_L lift) as the only forces, in constant air
+  // and a uniform wind, on a non-rotating Earth (no rocket: no launch guide).
+  const auto* cl = p.spin ? std::get_if<ConstantCl>(&p.spin->model) : nullptr;
+  const bool lift_ok = !p.spin || (cl && p.spin->rate != 0.0 && p.body.area > 0.0);
+  if (!p.drag || !p.recovery.empty() || p.rocket || p.mass_rate || !lift_ok ||
+      p.atmosphere.model != AtmosphereModel::constant || p.wind.varies() || p.has_coriolis()) {
+    return false;
+  }
+  if (std::holds_alternative<LinearDrag>(p.drag->model)) return true;
+  const auto* q = std::get_if<QuadraticDrag>(&p.drag->model);
+  return q && std::holds_alternative<ConstantCd>(q->cd);
 }
 
 const RecoveryForce* System::recovery() const {

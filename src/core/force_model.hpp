@@ -35,6 +35,11 @@ class System {
  public:
   explicit System(const Problem& p);
 
+  // Whether p's evaluation takes the plain-drag fast path (simple_drag):
+  // drag, linear or with a constant C_D, and at most a constant-C_L lift, as
+  // the only forces, in constant air and a uniform wind.
+  static bool plain_drag(const Problem& p);
+
   // Inline, so that steppers keep plain drag's evaluation in registers.
   StateVec operator()(double t, const StateVec& x) const {
     switch (fast_) {

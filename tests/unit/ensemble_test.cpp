@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -18,21 +17,8 @@
 namespace traj {
 namespace {
 
-constexpr double kRhsTol = 1e-13;  // relative: the same formulas, up to rounding
-// Relative agreement of the figures of a run, in units of the run's rtol:
-// each lane runs the same loop with arithmetic that differs only in rounding
-// (fused multiply-adds, the order of a sum). The first step's error
-// estimate is near the rounding floor, so its successor's size, and the
-// steps after, may differ slightly: the two runs then agree to the accuracy
-// the tolerance buys (README: range within 1e-9 at the default rtol 1e-11),
-// not to the last bit.
-constexpr double kRunTolPerRtol = 100.0;
-double run_tol = 0.0, run_rtol = 1.0;  // set per problem
-// Sawicki's C_L has a kink at S = 0.1, where the error estimates of both
-// runs are less sharp: there they agree to 1e-7 at rtol 1e-11.
-constexpr double kKinkTolPerRtol = 1e4;
-constexpr double kStepSampledTol = 1e-2;  // relative
-
+// The lanes compute what System and solve() compute, operation for
+// operation: their results are compared for equality, to the last bit.
 Problem problem_of(const std::string& json) {
   return io::parse_scenarios(json, {"ensemble_test", "."}, {}).at(0).problem;
 }
@@ -100,27 +86,27 @@ TEST(EnsembleTest, LaneForcesEqualSystem) {
       for (int l = 0; l < kLanes; ++l) {
         const StateVec want = System(ps[l])(t[l], x.lane(l));
         for (int i = 0; i < 8; ++i) {
-          EXPECT_NEAR(dx[i][l], want[i], kRhsTol * (1.0 + std::fabs(want[i]))) << kind << " lane " << l << " i " << i;
+          EXPECT_EQ(dx[i][l], want[i]) << kind << " lane " << l << " i " << i;
         }
       }
     }
   }
 }
 
-double worst = 0.0;  // the largest difference seen, in units of rtol (reported)
-
-void expect_near_rel(double a, double b, const std::string& what) {
-  const double scale = std::max(1.0, std::fabs(b));
-  worst = std::max(worst, std::fabs(a - b) / scale / run_rtol);
-  EXPECT_NEAR(a, b, run_tol * scale) << what;
+void expect_same(double a, double b, const std::string& what) {
+  if (std::isnan(b)) {
+    EXPECT_TRUE(std::isnan(a)) << what;
+  } else {
+    EXPECT_EQ(a, b) << what;
+  }
 }
 
 void expect_same_point(const std::optional<EventPoint>& a, const std::optional<EventPoint>& b,
                        const std::string& what) {
   ASSERT_EQ(a.has_value(), b.has_value()) << what;
   if (!a) return;
-  expect_near_rel(a->t, b->t, what + " t");
-  for (int i = 0; i < 7; ++i) expect_near_rel(a->x[i], b->x[i], what + " x" + std::to_string(i));
+  expect_same(a->t, b->t, what + " t");
+  for (int i = 0; i < 7; ++i) expect_same(a->x[i], b->x[i], what + " x" + std::to_string(i));
 }
 
 void expect_same_runs(const std::vector<Problem>& ps) {
@@ -129,26 +115,20 @@ void expect_same_runs(const std::vector<Problem>& ps) {
   for (std::size_t i = 0; i < ps.size(); ++i) {
     const Summary want = solve(ps[i], SolveOptions{}, nullptr);
     const std::string what = "problem " + std::to_string(i);
-    const bool kink = ps[i].spin && std::holds_alternative<SawickiLift>(ps[i].spin->model);
-    run_rtol = ps[i].solver.rtol;
-    run_tol = (kink ? kKinkTolPerRtol : kRunTolPerRtol) * run_rtol;
     EXPECT_EQ(got[i].status, want.status) << what;
     EXPECT_EQ(got[i].solver, want.solver) << what;
-    if (want.status == Status::max_steps) {  // the same number of steps, which need not end at the same time
-      EXPECT_EQ(got[i].steps, want.steps) << what;
-      continue;
-    }
+    EXPECT_EQ(got[i].steps, want.steps) << what;
+    EXPECT_EQ(got[i].rhs_evals, want.rhs_evals) << what;
     expect_same_point(got[i].impact, want.impact, what + " impact");
     expect_same_point(got[i].apex, want.apex, what + " apex");
     expect_same_point(std::optional(got[i].final_state), std::optional(want.final_state), what + " final");
     ASSERT_EQ(got[i].range.has_value(), want.range.has_value()) << what;
-    if (want.range) expect_near_rel(*got[i].range, *want.range, what + " range");
+    if (want.range) expect_same(*got[i].range, *want.range, what + " range");
     ASSERT_EQ(got[i].time_of_flight.has_value(), want.time_of_flight.has_value()) << what;
-    expect_near_rel(got[i].max_speed, want.max_speed, what + " max_speed");
-    // The largest acceleration at the steps' ends: a sample of the steps taken, not a located event.
-    EXPECT_NEAR(got[i].max_acceleration, want.max_acceleration, kStepSampledTol * want.max_acceleration) << what;
+    expect_same(got[i].max_speed, want.max_speed, what + " max_speed");
+    expect_same(got[i].max_acceleration, want.max_acceleration, what + " max_acceleration");
     ASSERT_EQ(got[i].max_mach.has_value(), want.max_mach.has_value()) << what;
-    if (want.max_mach) expect_near_rel(*got[i].max_mach, *want.max_mach, what + " max_mach");
+    if (want.max_mach) expect_same(*got[i].max_mach, *want.max_mach, what + " max_mach");
     EXPECT_EQ(got[i].terminal_velocity, want.terminal_velocity) << what;
     EXPECT_EQ(got[i].launch_spin_factor, want.launch_spin_factor) << what;
     ASSERT_EQ(got[i].events.size(), want.events.size()) << what;
@@ -167,7 +147,6 @@ TEST(EnsembleTest, EachKindRunsAsSolveDoes) {
     SCOPED_TRACE(kind);
     expect_same_runs(ps);
   }
-  std::printf("largest difference from solve() (Sawicki's kink included): %.3g rtol\n", worst);
 }
 
 TEST(EnsembleTest, MixedBatchRunsAsSolveDoes) {

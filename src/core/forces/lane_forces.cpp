@@ -2,6 +2,7 @@
 
 #include <variant>
 
+#include "force_model.hpp"
 #include "forces/magnus.hpp"
 #include "traj/solve.hpp"
 
@@ -40,32 +41,45 @@ bool LaneForces::accepts(const Problem& p) {
 LaneForces::LaneForces(const Problem& p)
     : drag_(drag_of(p)),
       lift_(lift_of(p)),
+      plain_(System::plain_drag(p)),
       owns_drag_(magnus_owns_drag(p)),
       decay_(p.spin && p.spin->decay_time > 0.0) {}
 
 bool LaneForces::same_models(const Problem& p) const {
-  return drag_of(p) == drag_ && lift_of(p) == lift_ && magnus_owns_drag(p) == owns_drag_ &&
+  return drag_of(p) == drag_ && lift_of(p) == lift_ && System::plain_drag(p) == plain_ &&
+         magnus_owns_drag(p) == owns_drag_ &&
          (p.spin && p.spin->decay_time > 0.0) == decay_;
 }
 
 void LaneForces::set_lane(int l, const Problem& p) {
+  // Each value computed as System's constructor and the force models' do.
   gravity_.set(l, p.gravity);
   for (int i = 0; i < 3; ++i) wind_[i].set(l, p.wind.velocity[i]);
   const double rho = p.atmosphere.constant.density;
+  const double cd_scale = p.drag ? p.drag->cd_scale : 1.0;
   rho_.set(l, rho);
   area_.set(l, p.body.area);
-  cd_scale_.set(l, p.drag ? p.drag->cd_scale : 1.0);
-  if (drag_ == Drag::linear) lin_.set(l, std::get<LinearDrag>(p.drag->model).k);
+  cd_scale_.set(l, cd_scale);
+  if (drag_ == Drag::linear) {
+    const double k = std::get<LinearDrag>(p.drag->model).k;
+    lin_.set(l, plain_ ? k * cd_scale : k);
+  }
   if (drag_ == Drag::quadratic) {
     const double cd = std::get<ConstantCd>(std::get<QuadraticDrag>(p.drag->model).cd).cd;
-    quad_.set(l, rho * 0.5 * p.body.area * cd);
+    quad_.set(l, plain_ ? 0.5 * rho * p.body.area * cd * cd_scale : 0.5 * p.body.area * cd);
   }
   if (p.spin) {
     radius_.set(l, p.body.diameter / 2.0);
     rate_.set(l, p.spin->rate);
     inv_decay_.set(l, p.spin->decay_time > 0.0 ? 1.0 / p.spin->decay_time : 0.0);
     for (int i = 0; i < 3; ++i) axis_[i].set(l, p.spin->axis[i]);
-    if (const auto* c = std::get_if<ConstantCl>(&p.spin->model)) cl_.set(l, c->cl);
+    if (const auto* c = std::get_if<ConstantCl>(&p.spin->model)) {
+      cl_.set(l, c->cl);
+      if (plain_) {
+        const Vec3 lift = (0.5 * rho * p.body.area * c->cl * (p.spin->rate > 0 ? 1.0 : -1.0)) * p.spin->axis;
+        for (int i = 0; i < 3; ++i) lift_axis_[i].set(l, lift[i]);
+      }
+    }
   }
 }
 

@@ -31,16 +31,21 @@ struct LaneControl {
   Lanes rtol = 0.0, atol = 0.0;
 };
 
-// The same norm for each lane.
+// The same norm for each lane, with the sums in the order of Eigen's
+// squaredNorm on StateVec (SSE2 pairs: even and odd components apart, each
+// as a tree, then the two added), so a lane's norm is the one-trajectory norm
+// to the last bit.
 inline Lanes dop853_error(Lanes h, const LaneState& x, const LaneState& x1, const LaneState& e5, const LaneState& e3,
                           const LaneControl& c) {
-  Lanes s5 = 0.0, s3 = 0.0;
+  Lanes a[8], b[8];
   for (int i = 0; i < 8; ++i) {
     const Lanes inv_scale = 1.0 / (lane_max(lane_abs(x[i]), lane_abs(x1[i])) * c.rtol + c.atol);
-    const Lanes a = e5[i] * inv_scale, b = e3[i] * inv_scale;
-    s5 += a * a;
-    s3 += b * b;
+    const Lanes ea = e5[i] * inv_scale, eb = e3[i] * inv_scale;
+    a[i] = ea * ea;
+    b[i] = eb * eb;
   }
+  const Lanes s5 = ((a[0] + a[2]) + (a[4] + a[6])) + ((a[1] + a[3]) + (a[5] + a[7]));
+  const Lanes s3 = ((b[0] + b[2]) + (b[4] + b[6])) + ((b[1] + b[3]) + (b[5] + b[7]));
   const Lanes den = s5 + 0.01 * s3;
   return select(den <= 0.0, Lanes(0.0), lane_abs(h) * s5 / lane_sqrt(static_cast<double>(kStateDim) * den));
 }
