@@ -102,3 +102,13 @@ foreach(mode parallel auto)
                                       ${PROJECT_SOURCE_DIR}/scenarios/same_level_si.json ${mode})
   set_tests_properties(shard.${mode} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endforeach()
+
+# Every ```sh block of README.md and docs/*.md runs against the built traj and
+# its `# →` lines are checked (docs/development.md, "Documentation examples").
+if(TRAJ_REFERENCE_PYTHON)
+  add_test(NAME doc_examples COMMAND ${TRAJ_REFERENCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_examples.py
+                                     $<TARGET_FILE:traj> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/doc_examples)
+  set_tests_properties(doc_examples PROPERTIES TIMEOUT 120)
+else()
+  message(STATUS "python3 not found: the documentation examples test doc_examples is not registered")
+endif()
