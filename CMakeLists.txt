@@ -14,7 +14,7 @@ option(TRAJ_BUILD_BENCH "Build the Google Benchmark binaries" OFF)
 option(TRAJ_WERROR "Treat warnings as errors" OFF)
 option(TRAJ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TRAJ_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; implies ASan+UBSan)" OFF)
-# How the traj executable links its runtime (README "Benchmarks"): "static"
+# How the traj executable links its runtime (docs/development.md "Benchmarks"): "static"
 # (static-pie, no shared libraries: the fastest start-up), "static-runtime" (libstdc++ and
 # libgcc static, glibc shared) or "dynamic". fmt is always compiled in (its
 # header-only form), since Debian ships no static libfmt.
@@ -77,7 +77,7 @@ target_link_libraries(traj_core PUBLIC Eigen3::Eigen)
 traj_warnings(traj_core)
 
 # --- io: scenarios, units, tables, motors, writers. The only JSON user. -----
-# The standard drag functions of data/ (README "Standard drag functions") are
+# The standard drag functions of data/ (docs/physics.md "Standard drag functions") are
 # built into traj_io, so an installed traj needs no data directory: their text
 # becomes string literals in traj_drag_functions.inc, parsed at run time by the
 # same reader as any cd_table. Editing a data file re-runs CMake.

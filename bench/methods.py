@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 # Range error and RHS evaluations of dopri5 and dop853 at several tolerances on
-# every shipped scenario, against dop853 at 1e-13 (README "Solver"). Not a test.
+# every shipped scenario, against dop853 at 1e-13 (docs/physics.md "Integrators"). Not a test.
 # Usage: python3 bench/methods.py build/traj   (from the source root)
 import json, subprocess, glob, sys
 traj = sys.argv[1]

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates the pictures in docs/ (shown in README) from the shipped scenarios.
+# Regenerates the pictures in docs/ (shown in README and docs/many-runs.md) from the shipped scenarios.
 # usage: docs/make_figures.sh [TRAJ]   (default: build/traj; build it first)
 set -euo pipefail
 cd "$(dirname "$0")/.."

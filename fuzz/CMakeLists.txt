@@ -1,5 +1,5 @@
 # libFuzzer targets, one file per target: fuzz/fuzz_<name>.cpp -> executable fuzz_<name>.
-# Configured only with -DTRAJ_FUZZ=ON and clang (see README "Hardening"); the
+# Configured only with -DTRAJ_FUZZ=ON and clang (see docs/development.md "Fuzzing"); the
 # whole project is then compiled with -fsanitize=fuzzer-no-link,address,undefined
 # so coverage reaches traj_io and traj_core.
 file(GLOB TRAJ_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)

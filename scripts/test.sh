@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds traj and runs the whole test suite (README's second command; .ci/run calls it):
 # once in build/ (Release, with the benchmarks), then again in build-asan/ under
-# AddressSanitizer + UndefinedBehaviorSanitizer (README "Hardening").
+# AddressSanitizer + UndefinedBehaviorSanitizer (docs/development.md "Sanitizers").
 # TRAJ_SKIP_ASAN=1 skips the sanitizer pass (a quick local run).
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -80,7 +80,7 @@ else()
   message(STATUS "python3 not found: the reference test reference.g7_point_mass is not registered")
 endif()
 
-# Hardening (README "Hardening"): numerical extremes and output safety, each
+# Hardening (docs/development.md "Hardening"): numerical extremes and output safety, each
 # case bounded in time so a hang fails instead of stalling CI.
 file(GLOB TRAJ_HARDENING_TESTS CONFIGURE_DEPENDS hardening/*.cpp)
 traj_test(traj_hardening_tests TIMEOUT 120 ${TRAJ_HARDENING_TESTS} support/run_traj.cpp)

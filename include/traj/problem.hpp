@@ -59,7 +59,7 @@ struct TargetDef {
 enum class Method { dopri5, dop853, rk4, euler };
 
 struct SolverDef {
-  Method method = Method::dop853;  // README "Solver": the fastest that holds range to 1e-9 relative (bench/methods.py)
+  Method method = Method::dop853;  // docs/physics.md "Integrators": the fastest that holds range to 1e-9 relative (bench/methods.py)
   double rtol = 1e-11;       // relative tolerance (dopri5, dop853)
   double atol = 1e-11;       // absolute tolerance, SI units of each component (dopri5, dop853)
   double dt = 1e-3;          // s, fixed step (rk4, euler)

@@ -13,7 +13,7 @@
 
 namespace traj::cli {
 
-// Documented in README (usage errors, usage.cpp, are 2 as well).
+// Documented in docs/scenario-format.md "Exit codes and warnings" (usage errors, usage.cpp, are 2 as well).
 enum ExitCode : int { kOk = 0, kInternal = 1, kInvalidInput = 2, kIoError = 3, kSomeFailed = 4, kIncomplete = 5,
                      kNoSolution = 6 };
 

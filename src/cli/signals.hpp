@@ -1,6 +1,6 @@
 #pragma once
 // Ctrl-C (SIGINT), SIGTERM and SIGHUP while output is being written
-// (README "Hardening"):
+// (docs/development.md "Output files"):
 // - into -o FILE: the temporary file is removed before the process dies, so
 //   an interrupted run leaves the previous file or the complete new one,
 //   never a half-written file or a stray "FILE.tmpPID";

@@ -1,5 +1,5 @@
 // The derivation of the scenario's "recovery" devices and the rocket's
-// ejection delay (README "Recovery: parachutes and events").
+// ejection delay (docs/scenario-format.md "Recovery: parachutes, ejection and the landing").
 #include <algorithm>
 #include <cmath>
 #include <sstream>

@@ -1,5 +1,5 @@
 // The derivation of the scenario's "rocket" (its stages, or its own motor as
-// its one stage) and "mass_rate" objects (README "Rockets and variable mass",
+// its one stage) and "mass_rate" objects (docs/scenario-format.md "Rockets and variable mass",
 // "Staging").
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs traj on one bad input and checks what a user sees (README "Hardening").
+# Runs traj on one bad input and checks what a user sees (docs/development.md "The bad-input corpus").
 #   tests/bad_inputs/check.sh TRAJ NAME.json
 # NAME.expect holds key=value lines:
 #   exit=N            required: the exit code

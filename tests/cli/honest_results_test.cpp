@@ -235,7 +235,7 @@ TEST(UnreachableTargetTest, SweepRowsAndBatchExitSix) {
   EXPECT_NE(ls[2].find(",impact,"), std::string::npos) << ls[2];
   EXPECT_EQ(csv_value(ls[0], ls[2], "impact_y"), 20.0);
   EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
-  // A batch with an incomplete run as well: 5 wins over 6 (README "Exit codes").
+  // A batch with an incomplete run as well: 5 wins over 6 (docs/scenario-format.md "Exit codes and warnings").
   const RunResult b = run_traj({"summary", "-"}, std::string(R"({"launch":{"speed":10,"angle":90},"target":{"height":60}})") +
                                                   "\n" + kLooping + "\n");
   EXPECT_EQ(b.rc, 5) << b.err;

@@ -21,7 +21,7 @@ TEST(RocketCliTest, ConstantBurnSummaryHasBurnout) {
   ASSERT_EQ(r.rc, 0) << r.err;
   // v_b = u ln(m0/m_b) - g t_b, h_b = u t_b - (u m_b / m') ln(m0/m_b) - g t_b^2 / 2 (vertical, no drag).
   const double u = 2000.0, m0 = 100.0, rate = 2.0, tb = 20.0, g = 9.8, mb = m0 - rate * tb;
-  constexpr double kDefaultRel = 1e-9;  // README "Solver": the default's documented accuracy
+  constexpr double kDefaultRel = 1e-9;  // docs/physics.md "Integrators": the default's documented accuracy
   const std::size_t b = r.out.find("\"burnout\":");
   EXPECT_EQ(field(r.out, "time", b), tb) << r.out;
   const double vb = u * std::log(m0 / mb) - g * tb, hb = u * tb - u * mb / rate * std::log(m0 / mb) - g * tb * tb / 2.0;

@@ -316,7 +316,7 @@ TEST(TableCliTest, SpinDriftIsTheSummarysAtEachRowsTime) {
     // Not in windage: the flight does not drift, windage is the trajectory's z (the wind's push) alone.
     expect_rel(r.at("windage"), r.at("z") * 12.0, kRel, "windage (in) without the drift");
   }
-  EXPECT_NEAR(rows[9].at("spin_drift"), 10.24, 0.005);  // README: 10.2 in at 1000 yd
+  EXPECT_NEAR(rows[9].at("spin_drift"), 10.24, 0.005);  // docs/physics.md: 10.2 in at 1000 yd
   EXPECT_LT(rows[9].at("windage"), 0.0);                  // the wind from the right pushes left, the drift is right
   // A left-hand twist drifts left, by as much.
   const auto left = table({kTwist, "--every", "100 yd", "--to", "1000 yd", "--set", "body.twist_direction=left"});

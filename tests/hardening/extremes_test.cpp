@@ -36,7 +36,7 @@ nlohmann::json run_all(const Extreme& e) {
   }
   summary = js[0];
   const std::string status = summary.value("status", "");
-  // A run that could not finish says so: exit 5 and one warning line (README "Exit codes").
+  // A run that could not finish says so: exit 5 and one warning line (docs/scenario-format.md "Exit codes and warnings").
   const bool incomplete = status == "non_finite" || status == "step_underflow" ||
                           (status == "max_steps" && std::string(e.scenario).find("max_steps") == std::string::npos) ||
                           (status == "max_time" && std::string(e.scenario).find("max_time") == std::string::npos);

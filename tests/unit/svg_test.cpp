@@ -168,7 +168,7 @@ TEST(CsvTest, QuotedFieldsAndSeries) {
 }
 
 TEST(ColumnsTest, CsvHeaderIsTheDocumentedOrder) {
-  // README "Output": the column order scripts depend on.
+  // docs/scenario-format.md "Output": the column order scripts depend on.
   EXPECT_EQ(trajectory_csv_header(Columns::all(), true), "t,x,y,z,vx,vy,vz,speed,re,cd,mach,spin,cl,mass,thrust,scenario,event\n");
   Columns drag_only;
   drag_only.mask = 0xFFu | 0x700u;  // the 8 state columns, re, cd, mach

@@ -37,7 +37,7 @@ enum class CdVariable { re, mach };
 // (Fritsch & Carlson 1980) in log10(Re) or in Mach: it passes through every
 // row, never overshoots between rows, and is C1, so the integrator's error
 // control stays reliable where linear interpolation would put a kink at every
-// row. Outside the table Cd is held at the end values (documented in README).
+// row. Outside the table Cd is held at the end values (documented in docs/scenario-format.md "Drag").
 struct TableCd {
   CdVariable variable = CdVariable::re;
   std::vector<double> x;       // strictly increasing abscissae: log10(Re), or Mach (>= 0)
@@ -61,7 +61,7 @@ struct QuadraticDrag {
 // A standard drag function (G1, G7, ...): the drag coefficient C_D,std(M) of
 // a standard projectile against Mach, and a body's ballistic coefficient
 // BC = m / (i d^2) against it (i the form factor). The deceleration is
-//   a = rho |v| C_D,std(M) pi / (8 BC) * v      (README "Standard drag functions").
+//   a = rho |v| C_D,std(M) pi / (8 BC) * v      (docs/physics.md "Standard drag functions").
 struct StandardDrag {
   std::string function;  // "G7", for messages
   TableCd cd;            // C_D,std against Mach (variable == mach)

@@ -3,7 +3,7 @@
 // scales with the sine of the angle between the spin axis and the flow, so
 // spin about the direction of travel (a "gyro" spin) gives no lift.
 //
-// Models (see README "Spin (Magnus lift)"):
+// Models (see docs/physics.md "Spin (Magnus lift)"):
 //   kutta_sphere    F = pi^2 rho r^3 (omega x v)          the book's (2 pi^2 rho v r^4 w)/(2r)
 //   kutta_cylinder  F = 2 pi rho L r^2 (omega x v)        the book's 2 pi rho L v r^2 w
 //   cl              F = 1/2 rho v^2 A C_L (w^ x v^)       C_L constant

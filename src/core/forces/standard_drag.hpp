@@ -8,7 +8,7 @@
 // pi d^2 / 4, so its deceleration is
 //   a = 1/2 rho v^2 (pi d^2 / 4) i C_D,std(M) / m = rho v^2 C_D,std(M) pi / (8 BC),
 // BC = m / (i d^2) in kg/m^2 (1 lb/in^2 = 703.0696 kg/m^2), rho the actual air
-// density at the body (no reference density: see README "Standard drag functions").
+// density at the body (no reference density: see docs/physics.md "Standard drag functions").
 #include "forces/drag.hpp"
 #include "forces/force.hpp"
 #include "traj/forces/drag.hpp"

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Independent reference for tests/regression/spin_crosswind (pure Python, no traj code).
 
-Physics, written from the model definitions in README "Spin (Magnus lift)":
+Physics, written from the model definitions in docs/physics.md "Spin (Magnus lift)" and docs/scenario-format.md "Spin":
   omega(t) = omega0 exp(-t / tau) about the unit axis a
   v_rel = v - wind;  S = r |omega| / |v_rel|
   Nathan: C_L = 1.120 S / (0.583 + 2.333 S);  C_D = 0.3008 + 0.0292 rpm / 1000

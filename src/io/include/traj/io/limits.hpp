@@ -1,5 +1,5 @@
 #pragma once
-// Hard limits that keep a run bounded whatever the input says (README
+// Hard limits that keep a run bounded whatever the input says (docs/development.md
 // "Hardening"): the number of trajectory rows and the size of an input file.
 // (Deep JSON nesting needs no limit: nlohmann's parser is not recursive, and
 // 3 million nested arrays parse in bounded stack; a test keeps it so.)

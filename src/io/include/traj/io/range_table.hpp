@@ -32,7 +32,7 @@ TableColumns range_table_columns(const Scenario& s, std::string_view list = {});
 // With `units` (--header-units), each name with the unit its JSON "columns" object gives: "x[yd]", "mach".
 std::string range_table_csv_header(const Scenario& s, const TableColumns& c, const TableDistance& x_unit,
                                    bool units = false);
-// x in `x_unit`; the other lengths as README "Range tables" says (y, z: m | ft; drop, windage, spin_drift: cm | in).
+// x in `x_unit`; the other lengths as docs/many-runs.md "Range tables" says (y, z: m | ft; drop, windage, spin_drift: cm | in).
 void append_range_table_csv_row(std::string& out, const Scenario& s, const TableColumns& c,
                                 const TableDistance& x_unit, const RangeRow& r);
 // One line: {"name":...,"units":...,"status":...,"columns":{"x":"yd",...},"table":[{...},...]}

@@ -1,6 +1,6 @@
 #pragma once
 // Scenario format v1 (JSON): parsing, --set overrides, validation, and the
-// conversion to the core's SI Problem. See README "Scenario format".
+// conversion to the core's SI Problem. See docs/scenario-format.md.
 #include <cstddef>
 #include <memory>
 #include <optional>

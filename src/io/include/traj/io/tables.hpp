@@ -19,7 +19,7 @@ TableCd parse_cd_table(std::string_view text, const std::string& name);
 TableCd load_cd_table(const std::string& path);  // throws IoError when unreadable
 
 // The standard drag functions shipped in data/ and built into the program, in
-// README order: "G1", "G2", "G5", "G6", "G7", "G8", "GI", "GS", "RA4".
+// docs/physics.md order: "G1", "G2", "G5", "G6", "G7", "G8", "GI", "GS", "RA4".
 std::span<const std::string_view> standard_drag_function_names();
 // One of them by name (case-insensitive), its C_D against Mach; nullptr when
 // there is none of that name. Each is parsed once, on its first use (thread-safe).
