@@ -13,6 +13,7 @@ skips the block, and so does a missing optional tool (gnuplot, GNU parallel). ``
 no shell example escapes the test. Exit 0 when every block passes, 1 otherwise,
 naming FILE:LINE of each failure.
 """
+import concurrent.futures
 import os
 import re
 import shutil
@@ -103,6 +104,60 @@ def script_for(body, out_dir):
     return "\n".join(out) + "\n", where
 
 
+def run_page(page, src, work, env):
+    """Runs one page's blocks in order; returns (failures, ran, not_run, skipped for a tool)."""
+    failures, ran, skipped, no_tool = [], 0, 0, []
+    scratch = os.path.join(work, page.replace("/", "_"))
+    shutil.rmtree(scratch, ignore_errors=True)
+    os.makedirs(scratch)
+    for d in ("scenarios", "data"):
+        shutil.copytree(os.path.join(src, d), os.path.join(scratch, d))
+    meta = os.path.join(scratch, ".doc_examples")
+    os.makedirs(meta)
+    for start, info, not_run, body in blocks(os.path.join(src, page)):
+        if info in REFUSED:
+            failures.append(f"{page}:{start}: a ```{info} block: write shell examples as ```sh")
+            continue
+        if info != "sh":
+            continue
+        if not_run:
+            skipped += 1
+            continue
+        tool = missing_tool(body)
+        if tool:
+            no_tool.append(f"{page}:{start} ({tool})")
+            continue
+        ran += 1
+        out_dir = os.path.join(meta, f"block{start}")
+        os.makedirs(out_dir)
+        text, where = script_for(body, out_dir)
+        script = os.path.join(out_dir, "block.sh")
+        with open(script, "w", encoding="utf-8") as f:
+            f.write(text)
+        try:
+            p = subprocess.run(["bash", "-e", "-o", "pipefail", script], cwd=scratch, env=env,
+                               stdin=subprocess.DEVNULL, capture_output=True, text=True,
+                               timeout=BLOCK_TIMEOUT_S)
+        except subprocess.TimeoutExpired:
+            failures.append(f"{page}:{start}: the block ran longer than {BLOCK_TIMEOUT_S} s")
+            continue
+        if p.returncode == 0:
+            continue
+        line = start
+        m = re.search(r"__DOC_EXPECT (\d+)", p.stderr)
+        if m:
+            line = int(m.group(1))
+            why = "printed something else than the # → lines"
+        else:
+            m = re.findall(r"__DOC_FAIL_LINE (\d+)", p.stderr)
+            if m and 0 < int(m[0]) <= len(where):
+                line = where[int(m[0]) - 1] or start
+            why = f"exit {p.returncode}"
+        err = "\n".join(l for l in p.stderr.splitlines() if not l.startswith("__DOC_"))
+        failures.append(f"{page}:{line}: {why}\n{err}")
+    return failures, ran, skipped, no_tool
+
+
 def main():
     traj, src, work = sys.argv[1:4]
     pages = sys.argv[4:] or (["README.md"] + sorted(
@@ -110,56 +165,13 @@ def main():
     env = dict(os.environ)
     env["PATH"] = os.path.dirname(os.path.abspath(traj)) + os.pathsep + env.get("PATH", "")
     env.pop("SLURM_ARRAY_TASK_ID", None)
-    failures, ran, skipped, no_tool = [], 0, 0, []
-    for page in pages:
-        scratch = os.path.join(work, page.replace("/", "_"))
-        shutil.rmtree(scratch, ignore_errors=True)
-        os.makedirs(scratch)
-        for d in ("scenarios", "data"):
-            shutil.copytree(os.path.join(src, d), os.path.join(scratch, d))
-        meta = os.path.join(scratch, ".doc_examples")
-        os.makedirs(meta)
-        for start, info, not_run, body in blocks(os.path.join(src, page)):
-            if info in REFUSED:
-                failures.append(f"{page}:{start}: a ```{info} block: write shell examples as ```sh")
-                continue
-            if info != "sh":
-                continue
-            if not_run:
-                skipped += 1
-                continue
-            tool = missing_tool(body)
-            if tool:
-                no_tool.append(f"{page}:{start} ({tool})")
-                continue
-            ran += 1
-            out_dir = os.path.join(meta, f"block{start}")
-            os.makedirs(out_dir)
-            text, where = script_for(body, out_dir)
-            script = os.path.join(out_dir, "block.sh")
-            with open(script, "w", encoding="utf-8") as f:
-                f.write(text)
-            try:
-                p = subprocess.run(["bash", "-e", "-o", "pipefail", script], cwd=scratch, env=env,
-                                   stdin=subprocess.DEVNULL, capture_output=True, text=True,
-                                   timeout=BLOCK_TIMEOUT_S)
-            except subprocess.TimeoutExpired:
-                failures.append(f"{page}:{start}: the block ran longer than {BLOCK_TIMEOUT_S} s")
-                continue
-            if p.returncode == 0:
-                continue
-            line = start
-            m = re.search(r"__DOC_EXPECT (\d+)", p.stderr)
-            if m:
-                line = int(m.group(1))
-                why = "printed something else than the # → lines"
-            else:
-                m = re.findall(r"__DOC_FAIL_LINE (\d+)", p.stderr)
-                if m and 0 < int(m[0]) <= len(where):
-                    line = where[int(m[0]) - 1] or start
-                why = f"exit {p.returncode}"
-            err = "\n".join(l for l in p.stderr.splitlines() if not l.startswith("__DOC_"))
-            failures.append(f"{page}:{line}: {why}\n{err}")
+    # Pages are independent (each its own scratch copy): run them side by side.
+    with concurrent.futures.ThreadPoolExecutor(max_workers=len(pages)) as pool:
+        results = list(pool.map(lambda page: run_page(page, src, work, env), pages))
+    failures = [f for r in results for f in r[0]]
+    ran = sum(r[1] for r in results)
+    skipped = sum(r[2] for r in results)
+    no_tool = [b for r in results for b in r[3]]
     for f in failures:
         print(f"doc_examples: {f}", file=sys.stderr)
     for b in no_tool:
