@@ -108,7 +108,7 @@ endforeach()
 if(TRAJ_REFERENCE_PYTHON)
   add_test(NAME doc_examples COMMAND ${TRAJ_REFERENCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_examples.py
                                      $<TARGET_FILE:traj> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/doc_examples)
-  set_tests_properties(doc_examples PROPERTIES TIMEOUT 120)
+  set_tests_properties(doc_examples PROPERTIES TIMEOUT 300)  # ~110 traj runs: 5 s in Release, 80 s under ASan on a busy 2-core machine
 else()
   message(STATUS "python3 not found: the documentation examples test doc_examples is not registered")
 endif()
