@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Builds traj and runs the whole test suite (README's second command; .ci/run calls it):
 # once in build/ (Release, with the benchmarks), then again in build-asan/ under
-# AddressSanitizer + UndefinedBehaviorSanitizer (README "Hardening").
+# AddressSanitizer + UndefinedBehaviorSanitizer (docs/development.md "Sanitizers").
 # TRAJ_SKIP_ASAN=1 skips the sanitizer pass (a quick local run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-./scripts/deps.sh libbenchmark-dev libboost-dev libxml2-utils chromium python3 python3-scipy parallel
+./scripts/deps.sh libbenchmark-dev libboost-dev libxml2-utils chromium python3 python3-scipy parallel gnuplot-nox
 jobs=$(nproc)
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DTRAJ_WERROR=ON -DTRAJ_BUILD_BENCH=ON >/dev/null
 cmake --build build -j "$jobs"
