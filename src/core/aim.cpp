@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "events.hpp"
+#include "traj/ensemble.hpp"
 #include "traj/solve.hpp"
 
 namespace traj {
@@ -94,15 +95,31 @@ struct Scan {
   std::vector<double> dist;          // the distance itself: a far goal (1e20 m) leaves no trace of it in `value`
 };
 
+// The scan's candidates are solved together (traj/ensemble.hpp: in SIMD
+// lanes where the problem allows), each as fly() would.
 Scan scan_angles(Problem& p, LaunchPolar l, double y, double goal, const Ctx& o) {
   Scan s;
   const int n = std::max(o.scan_points, 3);
+  std::vector<Problem> candidates;
+  std::vector<std::size_t> at;  // each candidate's point in the scan
   for (int i = 0; i < n; ++i) {
     l.angle = o.min_angle + (o.max_angle - o.min_angle) * i / (n - 1);
     s.angle.push_back(l.angle);
-    s.dist.push_back(distance(p, l, y, o));
-    s.value.push_back(s.dist.back() - goal);
+    if (std::optional<Problem> q = o.make(l, y)) {  // else a launch the scenario does not allow
+      candidates.push_back(std::move(*q));
+      at.push_back(static_cast<std::size_t>(i));
+    }
   }
+  std::vector<Summary> flights(candidates.size());
+  solve_many(candidates, flights, SolveOptions{0.0, o.force_numeric});
+  s.dist.assign(static_cast<std::size_t>(n), kNaN);
+  for (std::size_t j = 0; j < candidates.size(); ++j) {
+    if (!flights[j].impact) continue;
+    const Vec3 d = offset(candidates[j], flights[j]);
+    s.dist[at[j]] = std::hypot(d.x(), d.z());
+  }
+  for (double d : s.dist) s.value.push_back(d - goal);
+  if (!candidates.empty()) p = std::move(candidates.back());  // as fly() leaves it
   return s;
 }
 
