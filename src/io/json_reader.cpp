@@ -94,11 +94,11 @@ Reader::Reader(const json& j, std::string path, UnitSystem units) : j_(j), path_
   }
 }
 
-void Reader::allow(std::initializer_list<std::string_view> keys) const {
+void Reader::allow(std::span<const std::string_view> keys) const {
   for (auto it = j_.begin(); it != j_.end(); ++it) {
     const std::string& k = it.key();
     if (std::find(keys.begin(), keys.end(), k) != keys.end()) continue;
-    const std::string hint = k.size() <= 64 ? closest(k, keys) : std::string();
+    const std::string hint = k.size() <= 64 ? io::closest(k, keys) : std::string();
     if (!hint.empty()) throw InputError(fmt::format("{}: unknown key (did you mean \"{}\"?)", path(k), hint));
     std::string list;
     for (std::string_view c : keys) list += fmt::format("{}{}", list.empty() ? "" : ", ", c);

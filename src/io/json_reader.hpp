@@ -3,6 +3,7 @@
 // names the JSON path; unknown keys are errors with a "did you mean".
 #include <initializer_list>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -29,7 +30,10 @@ class Reader {
   Reader(const json& j, std::string path, UnitSystem units);
 
   // Rejects keys not in `keys`, suggesting the closest one.
-  void allow(std::initializer_list<std::string_view> keys) const;
+  void allow(std::span<const std::string_view> keys) const;
+  void allow(std::initializer_list<std::string_view> keys) const {
+    allow(std::span<const std::string_view>(keys.begin(), keys.size()));
+  }
 
   bool has(std::string_view key) const;
   std::string path(std::string_view key) const { return join_path(path_, key); }

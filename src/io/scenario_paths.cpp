@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "scenario_values.hpp"
+#include "traj/io/scenario_keys.hpp"
 
 namespace traj::io::detail {
 
@@ -17,91 +18,92 @@ namespace {
 
 using SetFn = void (*)(ScenarioValues&, double, std::size_t, std::size_t);
 
+// The dimension of each path is the table's (traj/io/scenario_keys.hpp).
 struct Scalar {
   std::string_view path;
-  Dim dim;
   SetFn set;
+  Dim dim() const { return find_scenario_key(path)->dim; }
 };
 
-#define TRAJ_SCALAR(PATH, DIM, OBJ, FIELD)                                                              \
+#define TRAJ_SCALAR(PATH, OBJ, FIELD)                                                                   \
   Scalar {                                                                                              \
-    PATH, DIM, [](ScenarioValues& v, double x, std::size_t, std::size_t) {                              \
+    PATH, [](ScenarioValues& v, double x, std::size_t, std::size_t) {                                   \
       v.OBJ.present = true;                                                                              \
       v.OBJ.FIELD = x;                                                                                   \
     }                                                                                                   \
   }
 
 const Scalar kScalars[] = {
-    {"gravity", Dim::acceleration, [](ScenarioValues& v, double x, std::size_t, std::size_t) { v.gravity = x; }},
-    {"target.height", Dim::length,
+    {"gravity", [](ScenarioValues& v, double x, std::size_t, std::size_t) { v.gravity = x; }},
+    {"target.height",
      [](ScenarioValues& v, double x, std::size_t, std::size_t) {
        v.target_present = true;
        v.target_height = x;
      }},
-    {"output.interval", Dim::time,
+    {"output.interval",
      [](ScenarioValues& v, double x, std::size_t, std::size_t) {
        v.output_present = true;
        v.output_interval = x;
      }},
-    {"drag.cd", Dim::none,
+    {"drag.cd",
      [](ScenarioValues& v, double x, std::size_t, std::size_t) {
        v.drag.present = true;
        v.drag.smooth_sphere = false;
        v.drag.cd = x;
      }},
-    TRAJ_SCALAR("body.mass", Dim::mass, body, mass),
-    TRAJ_SCALAR("body.weight", Dim::force, body, weight),
-    TRAJ_SCALAR("body.diameter", Dim::length, body, diameter),
-    TRAJ_SCALAR("body.radius", Dim::length, body, radius),
-    TRAJ_SCALAR("body.area", Dim::area, body, area),
-    TRAJ_SCALAR("body.length", Dim::length, body, length),
-    TRAJ_SCALAR("body.twist", Dim::length, body, twist),
-    TRAJ_SCALAR("launch.speed", Dim::speed, launch, speed),
-    TRAJ_SCALAR("launch.angle", Dim::angle, launch, angle),
-    TRAJ_SCALAR("launch.azimuth", Dim::angle, launch, azimuth),
-    TRAJ_SCALAR("launch.height", Dim::length, launch, height),
-    TRAJ_SCALAR("launch.x", Dim::length, launch, x),
-    TRAJ_SCALAR("launch.z", Dim::length, launch, z),
-    TRAJ_SCALAR("launch.zero", Dim::length, launch, zero),
-    TRAJ_SCALAR("launch.sight_height", Dim::length, launch, sight_height),
-    TRAJ_SCALAR("launch.look_angle", Dim::angle, launch, look_angle),
-    TRAJ_SCALAR("drag.linear", Dim::mass_rate, drag, linear),
-    TRAJ_SCALAR("drag.bc", Dim::areal_density, drag, bc),
-    TRAJ_SCALAR("drag.form_factor", Dim::none, drag, form_factor),
-    TRAJ_SCALAR("drag.cd_scale", Dim::none, drag, cd_scale),
-    TRAJ_SCALAR("atmosphere.density", Dim::density, atmosphere, density),
-    TRAJ_SCALAR("atmosphere.viscosity", Dim::dynamic_viscosity, atmosphere, viscosity),
-    TRAJ_SCALAR("atmosphere.kinematic_viscosity", Dim::kinematic_viscosity, atmosphere, kinematic_viscosity),
-    TRAJ_SCALAR("atmosphere.site_altitude", Dim::length, atmosphere, site_altitude),
-    TRAJ_SCALAR("atmosphere.temperature_offset", Dim::temperature_delta, atmosphere, temperature_offset),
-    TRAJ_SCALAR("atmosphere.temperature", Dim::temperature, atmosphere, temperature),
-    TRAJ_SCALAR("atmosphere.pressure", Dim::pressure, atmosphere, pressure),
-    TRAJ_SCALAR("atmosphere.humidity", Dim::fraction, atmosphere, humidity),
-    TRAJ_SCALAR("spin.rate", Dim::angular_rate, spin, rate),
-    TRAJ_SCALAR("spin.cl", Dim::none, spin, cl),
-    TRAJ_SCALAR("spin.decay_time", Dim::time, spin, decay_time),
-    TRAJ_SCALAR("solver.rtol", Dim::none, solver, rtol),
-    TRAJ_SCALAR("solver.atol", Dim::none, solver, atol),
-    TRAJ_SCALAR("solver.dt", Dim::time, solver, dt),
-    TRAJ_SCALAR("solver.max_time", Dim::time, solver, max_time),
-    TRAJ_SCALAR("solver.min_step", Dim::time, solver, min_step),
-    TRAJ_SCALAR("solver.initial_step", Dim::time, solver, initial_step),
-    TRAJ_SCALAR("rocket.initial_mass", Dim::mass, rocket, initial_mass),
-    TRAJ_SCALAR("rocket.propellant_mass", Dim::mass, rocket, own.propellant_mass),
-    TRAJ_SCALAR("rocket.burn_rate", Dim::mass_rate, rocket, own.burn_rate),
-    TRAJ_SCALAR("rocket.exhaust_velocity", Dim::speed, rocket, own.exhaust_velocity),
-    TRAJ_SCALAR("rocket.isp", Dim::time, rocket, own.isp),
-    TRAJ_SCALAR("rocket.burn_time", Dim::time, rocket, own.burn_time),
-    TRAJ_SCALAR("rocket.rail_length", Dim::length, rocket, rail_length),
-    TRAJ_SCALAR("rocket.delay", Dim::time, rocket, delay),
-    TRAJ_SCALAR("rocket.thrust_scale", Dim::none, rocket, thrust_scale),
-    TRAJ_SCALAR("mass_rate.rate", Dim::mass_rate, mass_rate, rate),
-    TRAJ_SCALAR("mass_rate.min_mass", Dim::mass, mass_rate, min_mass),
-    TRAJ_SCALAR("mass_rate.max_mass", Dim::mass, mass_rate, max_mass),
-    TRAJ_SCALAR("mass_rate.duration", Dim::time, mass_rate, duration),
-    TRAJ_SCALAR("earth.latitude", Dim::angle, earth, latitude),
-    TRAJ_SCALAR("earth.azimuth", Dim::angle, earth, azimuth),
-    TRAJ_SCALAR("earth.rotation", Dim::angular_rate, earth, rotation),
+    TRAJ_SCALAR("body.mass", body, mass),
+    TRAJ_SCALAR("body.weight", body, weight),
+    TRAJ_SCALAR("body.diameter", body, diameter),
+    TRAJ_SCALAR("body.radius", body, radius),
+    TRAJ_SCALAR("body.area", body, area),
+    TRAJ_SCALAR("body.length", body, length),
+    TRAJ_SCALAR("body.twist", body, twist),
+    TRAJ_SCALAR("launch.speed", launch, speed),
+    TRAJ_SCALAR("launch.angle", launch, angle),
+    TRAJ_SCALAR("launch.azimuth", launch, azimuth),
+    TRAJ_SCALAR("launch.height", launch, height),
+    TRAJ_SCALAR("launch.x", launch, x),
+    TRAJ_SCALAR("launch.z", launch, z),
+    TRAJ_SCALAR("launch.zero", launch, zero),
+    TRAJ_SCALAR("launch.sight_height", launch, sight_height),
+    TRAJ_SCALAR("launch.look_angle", launch, look_angle),
+    TRAJ_SCALAR("drag.linear", drag, linear),
+    TRAJ_SCALAR("drag.bc", drag, bc),
+    TRAJ_SCALAR("drag.form_factor", drag, form_factor),
+    TRAJ_SCALAR("drag.cd_scale", drag, cd_scale),
+    TRAJ_SCALAR("atmosphere.density", atmosphere, density),
+    TRAJ_SCALAR("atmosphere.viscosity", atmosphere, viscosity),
+    TRAJ_SCALAR("atmosphere.kinematic_viscosity", atmosphere, kinematic_viscosity),
+    TRAJ_SCALAR("atmosphere.site_altitude", atmosphere, site_altitude),
+    TRAJ_SCALAR("atmosphere.temperature_offset", atmosphere, temperature_offset),
+    TRAJ_SCALAR("atmosphere.temperature", atmosphere, temperature),
+    TRAJ_SCALAR("atmosphere.pressure", atmosphere, pressure),
+    TRAJ_SCALAR("atmosphere.humidity", atmosphere, humidity),
+    TRAJ_SCALAR("spin.rate", spin, rate),
+    TRAJ_SCALAR("spin.cl", spin, cl),
+    TRAJ_SCALAR("spin.decay_time", spin, decay_time),
+    TRAJ_SCALAR("solver.rtol", solver, rtol),
+    TRAJ_SCALAR("solver.atol", solver, atol),
+    TRAJ_SCALAR("solver.dt", solver, dt),
+    TRAJ_SCALAR("solver.max_time", solver, max_time),
+    TRAJ_SCALAR("solver.min_step", solver, min_step),
+    TRAJ_SCALAR("solver.initial_step", solver, initial_step),
+    TRAJ_SCALAR("rocket.initial_mass", rocket, initial_mass),
+    TRAJ_SCALAR("rocket.propellant_mass", rocket, own.propellant_mass),
+    TRAJ_SCALAR("rocket.burn_rate", rocket, own.burn_rate),
+    TRAJ_SCALAR("rocket.exhaust_velocity", rocket, own.exhaust_velocity),
+    TRAJ_SCALAR("rocket.isp", rocket, own.isp),
+    TRAJ_SCALAR("rocket.burn_time", rocket, own.burn_time),
+    TRAJ_SCALAR("rocket.rail_length", rocket, rail_length),
+    TRAJ_SCALAR("rocket.delay", rocket, delay),
+    TRAJ_SCALAR("rocket.thrust_scale", rocket, thrust_scale),
+    TRAJ_SCALAR("mass_rate.rate", mass_rate, rate),
+    TRAJ_SCALAR("mass_rate.min_mass", mass_rate, min_mass),
+    TRAJ_SCALAR("mass_rate.max_mass", mass_rate, max_mass),
+    TRAJ_SCALAR("mass_rate.duration", mass_rate, duration),
+    TRAJ_SCALAR("earth.latitude", earth, latitude),
+    TRAJ_SCALAR("earth.azimuth", earth, azimuth),
+    TRAJ_SCALAR("earth.rotation", earth, rotation),
 };
 
 #undef TRAJ_SCALAR
@@ -167,7 +169,7 @@ std::vector<std::string_view> scalar_value_paths() {
 
 std::optional<Dim> path_dimension(std::string_view path) {
   for (const Scalar& s : kScalars)
-    if (s.path == path) return s.dim;
+    if (s.path == path) return s.dim();
   const std::vector<std::string_view> p = split(path);
   const auto component = [&](std::string_view part) {
     const auto i = index_of(part);
@@ -200,7 +202,7 @@ std::optional<Dim> path_dimension(std::string_view path) {
 
 std::optional<ValueSetter> value_setter(const ScenarioValues& v, std::string_view path) {
   for (const Scalar& s : kScalars)
-    if (s.path == path) return ValueSetter{s.dim, s.set};
+    if (s.path == path) return ValueSetter{s.dim(), s.set};
   // Components of a vector the scenario already gives as an array of three.
   const std::vector<std::string_view> p = split(path);
   const auto component = [&](std::string_view part) {

@@ -7,6 +7,7 @@
 
 #include "scenario_values.hpp"
 #include "traj/io/error.hpp"
+#include "traj/io/scenario_keys.hpp"
 #include "traj/io/tables.hpp"
 
 namespace traj::io::detail {
@@ -18,6 +19,9 @@ std::string resolve(const SourceInfo& src, const std::string& rel) {
   if (p.is_absolute() || src.base_dir.empty()) return rel;
   return (std::filesystem::path(src.base_dir) / p).string();
 }
+
+// The object's keys, as the table of the format lists them (traj/io/scenario_keys.hpp).
+std::span<const std::string_view> keys(ScenarioObjectId id) { return scenario_object(id).names; }
 
 std::optional<Vec3> opt_vec3(const Reader& r, std::string_view key, Dim d) {
   if (!r.has(key)) return std::nullopt;
@@ -40,7 +44,7 @@ UnitSystem read_units(const Reader& r) {
 void read_body(const Reader& root, BodyValues& b) {
   if (!root.has("body")) return;
   const Reader r = root.object("body");
-  r.allow({"mass", "weight", "diameter", "radius", "area", "length", "twist", "twist_direction"});
+  r.allow(keys(ScenarioObjectId::body));
   b.present = true;
   b.mass = r.opt_quantity("mass", Dim::mass);
   b.weight = r.opt_quantity("weight", Dim::force);
@@ -67,7 +71,7 @@ void read_body(const Reader& root, BodyValues& b) {
 void read_launch(const Reader& root, LaunchValues& l) {
   if (!root.has("launch")) return;
   const Reader r = root.object("launch");
-  r.allow({"speed", "angle", "azimuth", "height", "velocity", "x", "z", "zero", "sight_height", "look_angle"});
+  r.allow(keys(ScenarioObjectId::launch));
   l.present = true;
   l.speed = r.opt_quantity("speed", Dim::speed);
   l.angle = r.opt_quantity("angle", Dim::angle);
@@ -84,7 +88,7 @@ void read_launch(const Reader& root, LaunchValues& l) {
 void read_drag(const Reader& root, DragValues& d, const SourceInfo& src) {
   if (!root.has("drag")) return;
   const Reader r = root.object("drag");
-  r.allow({"linear", "cd", "cd_table", "model", "bc", "form_factor", "cd_scale"});
+  r.allow(keys(ScenarioObjectId::drag));
   d.present = true;
   d.linear = r.opt_quantity("linear", Dim::mass_rate);
   d.model = r.opt_string("model");
@@ -116,8 +120,7 @@ void read_drag(const Reader& root, DragValues& d, const SourceInfo& src) {
 void read_atmosphere(const Reader& root, AtmosphereValues& a) {
   if (!root.has("atmosphere")) return;
   const Reader r = root.object("atmosphere");
-  r.allow({"model", "density", "viscosity", "kinematic_viscosity", "site_altitude", "temperature_offset", "temperature",
-           "pressure", "humidity"});
+  r.allow(keys(ScenarioObjectId::atmosphere));
   a.present = true;
   a.model = r.opt_string("model");
   a.density = r.opt_quantity("density", Dim::density);
@@ -139,7 +142,7 @@ void read_wind(const Reader& root, WindValues& w) {
     return;
   }
   const Reader r = root.object("wind");
-  r.allow({"velocity", "speed", "from", "layers", "segments"});
+  r.allow(keys(ScenarioObjectId::wind));
   w.velocity = opt_vec3(r, "velocity", Dim::speed);
   w.speed = r.opt_quantity("speed", Dim::speed);
   w.from = r.opt_quantity("from", Dim::angle);
@@ -150,12 +153,12 @@ void read_wind(const Reader& root, WindValues& w) {
     for (std::size_t i = 0; i < list.size(); ++i) read(Reader(list[i], fmt::format("{}[{}]", r.path(key), i), r.units()));
   };
   each("layers", [&](const Reader& l) {
-    l.allow({"altitude", "velocity", "speed", "from"});
+    l.allow(keys(ScenarioObjectId::wind_layer));
     w.layers.push_back({l.opt_quantity("altitude", Dim::length), opt_vec3(l, "velocity", Dim::speed),
                         l.opt_quantity("speed", Dim::speed), l.opt_quantity("from", Dim::angle)});
   });
   each("segments", [&](const Reader& l) {
-    l.allow({"until", "velocity", "speed", "from"});
+    l.allow(keys(ScenarioObjectId::wind_segment));
     w.segments.push_back({l.opt_quantity("until", Dim::length), opt_vec3(l, "velocity", Dim::speed),
                           l.opt_quantity("speed", Dim::speed), l.opt_quantity("from", Dim::angle)});
   });
@@ -164,7 +167,7 @@ void read_wind(const Reader& root, WindValues& w) {
 void read_earth(const Reader& root, EarthValues& e) {
   if (!root.has("earth")) return;
   const Reader r = root.object("earth");
-  r.allow({"latitude", "azimuth", "rotation"});
+  r.allow(keys(ScenarioObjectId::earth));
   e.present = true;
   e.latitude = r.opt_quantity("latitude", Dim::angle);
   e.azimuth = r.opt_quantity("azimuth", Dim::angle);
@@ -174,7 +177,7 @@ void read_earth(const Reader& root, EarthValues& e) {
 void read_spin(const Reader& root, SpinValues& s) {
   if (!root.has("spin")) return;
   const Reader r = root.object("spin");
-  r.allow({"rate", "axis", "model", "cl", "decay_time", "use_model_cd"});
+  r.allow(keys(ScenarioObjectId::spin));
   s.present = true;
   s.rate = r.opt_quantity("rate", Dim::angular_rate);
   s.axis = opt_vec3(r, "axis", Dim::none);
@@ -187,7 +190,7 @@ void read_spin(const Reader& root, SpinValues& s) {
 void read_solver(const Reader& root, SolverValues& s) {
   if (!root.has("solver")) return;
   const Reader r = root.object("solver");
-  r.allow({"method", "rtol", "atol", "dt", "max_time", "max_steps", "min_step", "initial_step", "numeric"});
+  r.allow(keys(ScenarioObjectId::solver));
   s.present = true;
   s.method = r.opt_string("method");
   s.rtol = r.opt_quantity("rtol", Dim::none);
@@ -222,8 +225,7 @@ void read_stage(const Reader& r, StageValues& k, const SourceInfo& src) {
 void read_rocket(const Reader& root, RocketValues& k, const SourceInfo& src) {
   if (!root.has("rocket")) return;
   const Reader r = root.object("rocket");
-  r.allow({"motor", "initial_mass", "propellant_mass", "burn_rate", "exhaust_velocity", "isp", "burn_time",
-           "rail_length", "wait_for_liftoff", "delay", "stages", "track_spent_stages", "thrust_scale"});
+  r.allow(keys(ScenarioObjectId::rocket));
   k.present = true;
   read_stage(r, k.own, src);
   if (r.has("stages")) {
@@ -232,8 +234,7 @@ void read_rocket(const Reader& root, RocketValues& k, const SourceInfo& src) {
     k.stages_present = true;
     for (std::size_t i = 0; i < list.size(); ++i) {
       const Reader sr(list[i], fmt::format("{}[{}]", r.path("stages"), i), r.units());
-      sr.allow({"motor", "propellant_mass", "burn_rate", "exhaust_velocity", "isp", "burn_time", "dry_mass",
-                "ignition_delay"});
+      sr.allow(keys(ScenarioObjectId::rocket_stage));
       StageValues st;
       read_stage(sr, st, src);
       st.dry_mass = sr.opt_quantity("dry_mass", Dim::mass);
@@ -264,7 +265,7 @@ void read_deploy(const Reader& d, RecoveryValues& v) {
   }
   const Reader r = d.object("deploy");
   v.deploy_object = true;
-  r.allow({"event", "altitude", "time", "delay"});
+  r.allow(keys(ScenarioObjectId::deploy));
   const int n = int(r.has("event")) + int(r.has("altitude")) + int(r.has("time"));
   if (n != 1) r.fail("", "give exactly one of event, altitude, time");
   if (r.has("event")) v.kind = kind_of(r.string("event"), "event");
@@ -285,7 +286,7 @@ void read_recovery(const Reader& root, std::vector<RecoveryValues>& out) {
   if (!list.is_array()) root.fail("recovery", fmt::format("expected an array of devices, got {}", describe(list)));
   for (std::size_t i = 0; i < list.size(); ++i) {
     const Reader r(list[i], fmt::format("{}[{}]", root.path("recovery"), i), root.units());
-    r.allow({"name", "cd", "diameter", "area", "deploy", "inflation_time", "replaces_body_drag"});
+    r.allow(keys(ScenarioObjectId::recovery));
     RecoveryValues v;
     v.name = r.opt_string("name");
     v.cd = r.opt_quantity("cd", Dim::none);
@@ -301,7 +302,7 @@ void read_recovery(const Reader& root, std::vector<RecoveryValues>& out) {
 void read_mass_rate(const Reader& root, MassRateValues& m) {
   if (!root.has("mass_rate")) return;
   const Reader r = root.object("mass_rate");
-  r.allow({"rate", "min_mass", "max_mass", "duration"});
+  r.allow(keys(ScenarioObjectId::mass_rate));
   m.present = true;
   m.rate = r.opt_quantity("rate", Dim::mass_rate);
   m.min_mass = r.opt_quantity("min_mass", Dim::mass);
@@ -313,8 +314,7 @@ void read_mass_rate(const Reader& root, MassRateValues& m) {
 
 ScenarioValues read_values(const json& j, const std::string& prefix, const SourceInfo& src, std::size_t index) {
   const Reader top(j, prefix, UnitSystem::si);
-  top.allow({"name", "units", "case", "gravity", "body", "launch", "target", "drag", "atmosphere", "wind", "spin",
-             "solver", "output", "rocket", "mass_rate", "recovery", "earth"});
+  top.allow(keys(ScenarioObjectId::root));
   ScenarioValues v;
   v.prefix = prefix;
   v.source = src.name;
@@ -328,7 +328,7 @@ ScenarioValues read_values(const json& j, const std::string& prefix, const Sourc
   read_launch(r, v.launch);
   if (r.has("target")) {
     const Reader t = r.object("target");
-    t.allow({"height"});
+    t.allow(keys(ScenarioObjectId::target));
     v.target_present = true;
     v.target_height = t.opt_quantity("height", Dim::length);
   }
@@ -339,7 +339,7 @@ ScenarioValues read_values(const json& j, const std::string& prefix, const Sourc
   read_solver(r, v.solver);
   if (r.has("output")) {
     const Reader o = r.object("output");
-    o.allow({"interval"});
+    o.allow(keys(ScenarioObjectId::output));
     v.output_present = true;
     v.output_interval = o.opt_quantity("interval", Dim::time);
   }

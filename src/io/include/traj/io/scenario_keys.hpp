@@ -1,0 +1,88 @@
+#pragma once
+// The scenario format as data: every object a scenario may hold, its keys,
+// what each key takes (JSON type, dimension, allowed words), its default and
+// a one-line description. The parser's unknown-key check reads its key lists
+// from here (scenario_read.cpp), the --set/--vary scalar paths are checked
+// against it (scenario_paths.cpp), and `traj schema` and the shell
+// completions are generated from it, so the four cannot drift apart.
+#include <cstddef>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "traj/io/units.hpp"
+
+namespace traj::io {
+
+// The objects of the format; scenario_object(id) describes each.
+enum class ScenarioObjectId {
+  root,          // the scenario itself
+  body,
+  launch,
+  target,
+  drag,
+  atmosphere,
+  wind,
+  wind_layer,    // wind.layers[i]
+  wind_segment,  // wind.segments[i]
+  earth,
+  spin,
+  solver,
+  output,
+  rocket,
+  rocket_stage,  // rocket.stages[i]
+  mass_rate,
+  recovery,      // recovery[i]
+  deploy,        // recovery[i].deploy in its object form
+  count_,
+};
+
+// What a key's value may be.
+enum class KeyKind {
+  quantity,          // a number in the scenario's unit system, or a string with a unit ("30 m/s")
+  quantity_or_word,  // a number, or one of `words` (drag.cd: 0.47 or "smooth_sphere")
+  text,              // any string (a name, a file path)
+  word,              // one of `words` (a model name)
+  boolean,           // true or false
+  whole,             // a whole number
+  vector3,           // [x, y, z], each a quantity
+  object,            // the object `object`
+  object_array,      // an array of objects `object`
+  vector3_or_object, // [x, y, z] of quantities, or the object `object` (wind)
+  word_or_object,    // one of `words`, or the object `object` (recovery[i].deploy)
+};
+
+struct ScenarioKey {
+  std::string_view name;
+  KeyKind kind;
+  Dim dim = Dim::none;                        // of a quantity or vector
+  std::span<const std::string_view> words{};  // the accepted words, canonical spelling first
+  ScenarioObjectId object = ScenarioObjectId::count_;  // of object, object_array, ..._or_object
+  std::string_view fallback;                  // the default, as text; empty: none (or "required")
+  std::string_view description;
+  // Words accepted in any letter case (drag.model: "g7" is "G7").
+  bool any_case = false;
+};
+
+struct ScenarioObject {
+  ScenarioObjectId id;
+  std::string_view path;  // "wind.layers[]", "" for the scenario itself
+  std::string_view description;
+  std::span<const ScenarioKey> keys;        // in the parser's order
+  std::span<const std::string_view> names;  // the keys' names, same order (Reader::allow)
+};
+
+const ScenarioObject& scenario_object(ScenarioObjectId id);
+std::span<const ScenarioObject> scenario_objects();  // every object, root first
+
+// "launch.speed", "wind.layers.N.altitude": the key a dotted path of --set or
+// --vary names (array indices as N or digits), or nullptr.
+const ScenarioKey* find_scenario_key(std::string_view dotted_path);
+
+// Every leaf key as a dotted path ("launch.speed", "rocket.stages.0.dry_mass",
+// "recovery.0.deploy.altitude": arrays as index 0), for completion; vectors
+// as themselves ("launch.velocity").
+std::vector<std::string> scenario_key_paths();
+
+}  // namespace traj::io
