@@ -76,8 +76,12 @@ if(TRAJ_REFERENCE_PYTHON)
   add_test(NAME reference.g7_point_mass COMMAND ${TRAJ_REFERENCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reference/compare_table.py
                                                 $<TARGET_FILE:traj> ${PROJECT_SOURCE_DIR})
   set_tests_properties(reference.g7_point_mass PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  # traj schema against the parser on every shipped scenario (Debian's python3-jsonschema; skips, 77, without it).
+  add_test(NAME schema.validate COMMAND ${TRAJ_REFERENCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_schema.py
+                                        $<TARGET_FILE:traj> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/schema)
+  set_tests_properties(schema.validate PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
 else()
-  message(STATUS "python3 not found: the reference test reference.g7_point_mass is not registered")
+  message(STATUS "python3 not found: the tests reference.g7_point_mass and schema.validate are not registered")
 endif()
 
 # Hardening (README "Hardening"): numerical extremes and output safety, each

@@ -16,5 +16,6 @@ Action setup_sweep(CLI::App& app);
 Action setup_aim(CLI::App& app);
 Action setup_montecarlo(CLI::App& app);
 Action setup_table(CLI::App& app);
+Action setup_schema(CLI::App& app);
 
 }  // namespace traj::cli

@@ -24,7 +24,7 @@ constexpr Command kCommands[] = {{"run", traj::cli::setup_run},     {"summary", 
                                  {"terminal", traj::cli::setup_terminal}, {"plot", traj::cli::setup_plot},
                                  {"sweep", traj::cli::setup_sweep}, {"aim", traj::cli::setup_aim},
                                  {"montecarlo", traj::cli::setup_montecarlo}, {"table", traj::cli::setup_table},
-                                 {"help", traj::cli::setup_help}};
+                                 {"schema", traj::cli::setup_schema}, {"help", traj::cli::setup_help}};
 }  // namespace
 
 int main(int argc, char** argv) {

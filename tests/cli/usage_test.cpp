@@ -42,9 +42,9 @@ const std::string kSpeed = "launch.speed=50";
 const Usage kUsage[] = {
     {"UnknownSubcommand", {"summry", "x.json"}, "traj: unknown subcommand \"summry\"; did you mean \"summary\"?"},
     {"UnknownSubcommandNothingClose", {"frobnicate"},
-     "traj: unknown subcommand \"frobnicate\" (subcommands: run, summary, terminal, plot, sweep, aim, montecarlo, table, help)"},
+     "traj: unknown subcommand \"frobnicate\" (subcommands: run, summary, terminal, plot, sweep, aim, montecarlo, table, schema, help)"},
     {"NoSubcommand", {},
-     "traj: give a subcommand: run, summary, terminal, plot, sweep, aim, montecarlo, table, help (traj help SUBCOMMAND lists its "
+     "traj: give a subcommand: run, summary, terminal, plot, sweep, aim, montecarlo, table, schema, help (traj help SUBCOMMAND lists its "
      "options)"},
     {"UnknownOption", {"run", "--formt", "csv"}, "traj run: unknown option \"--formt\"; did you mean \"--format\"?"},
     {"UnknownOptionWithValue", {"sweep", "--formt=csv"}, "traj sweep: unknown option \"--formt\"; did you mean \"--format\"?"},
@@ -79,8 +79,9 @@ const Usage kUsage[] = {
      "traj terminal: --diameter and --area: give one, not both"},
     {"Required", {"sweep", "--set", kSpeed}, "traj sweep: --vary is required (KEY=SPEC)"},
     {"HelpUnknown", {"help", "nosuch"},
-     "traj help: unknown subcommand \"nosuch\" (subcommands: run, summary, terminal, plot, sweep, aim, montecarlo, table, help)"},
+     "traj help: unknown subcommand \"nosuch\" (subcommands: run, summary, terminal, plot, sweep, aim, montecarlo, table, schema, help)"},
     {"HelpClose", {"help", "summry"}, "traj help: unknown subcommand \"summry\"; did you mean \"summary\"?"},
+    {"SchemaExtra", {"schema", "extra"}, "traj schema: unexpected argument \"extra\""},
     // Values with units of the wrong dimension, or mixed with bare numbers, name the option.
     {"VaryWrongUnit", {"sweep", "--set", kSpeed, "--vary", "launch.speed=50 kg,60 kg"},
      "traj: --vary launch.speed=50 kg,60 kg: unit \"kg\" is a mass, expected a speed (e.g. m/s)"},

@@ -85,4 +85,8 @@ const ScenarioKey* find_scenario_key(std::string_view dotted_path);
 // as themselves ("launch.velocity").
 std::vector<std::string> scenario_key_paths();
 
+// The JSON Schema (draft 2020-12) of one scenario object, generated from the
+// table (indented with io::set_pretty_json).
+std::string scenario_json_schema();
+
 }  // namespace traj::io
