@@ -123,6 +123,21 @@ traj_warnings(traj)
 
 install(TARGETS traj RUNTIME DESTINATION bin)
 
+# --- shell completions: written by traj itself (traj completion bash|zsh) from
+# its option definitions and the table of scenario keys, so they cannot drift.
+set(TRAJ_COMPLETIONS_DIR "${PROJECT_BINARY_DIR}/completions")
+add_custom_command(
+  OUTPUT "${TRAJ_COMPLETIONS_DIR}/traj.bash" "${TRAJ_COMPLETIONS_DIR}/_traj"
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${TRAJ_COMPLETIONS_DIR}"
+  COMMAND traj completion bash -o "${TRAJ_COMPLETIONS_DIR}/traj.bash"
+  COMMAND traj completion zsh -o "${TRAJ_COMPLETIONS_DIR}/_traj"
+  DEPENDS traj
+  COMMENT "Generating the bash and zsh completions"
+  VERBATIM)
+add_custom_target(traj_completions ALL DEPENDS "${TRAJ_COMPLETIONS_DIR}/traj.bash" "${TRAJ_COMPLETIONS_DIR}/_traj")
+install(FILES "${TRAJ_COMPLETIONS_DIR}/traj.bash" DESTINATION share/bash-completion/completions RENAME traj)
+install(FILES "${TRAJ_COMPLETIONS_DIR}/_traj" DESTINATION share/zsh/vendor-completions)
+
 if(TRAJ_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -99,6 +99,12 @@ foreach(bad ${TRAJ_BAD_INPUTS})
   set_tests_properties(bad_input.${stem} PROPERTIES TIMEOUT 60)
 endforeach()
 
+# Shell completion: the generated bash script's candidates for typical command
+# lines (subcommands, options, option values, scenario keys after --set/--vary).
+add_test(NAME completion.bash COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion/check_bash.sh
+                                      ${PROJECT_BINARY_DIR}/completions/traj.bash ${PROJECT_BINARY_DIR}/completions/_traj)
+set_tests_properties(completion.bash PROPERTIES TIMEOUT 60)
+
 # --shard: four shards through GNU parallel concatenate to the single run
 # (skips, 77, without parallel); --shard auto from Slurm/Kubernetes variables.
 foreach(mode parallel auto)

@@ -17,5 +17,7 @@ Action setup_aim(CLI::App& app);
 Action setup_montecarlo(CLI::App& app);
 Action setup_table(CLI::App& app);
 Action setup_schema(CLI::App& app);
+// Hidden: the shell completion script, generated from `app` (all its subcommands).
+Action setup_completion(CLI::App& app);
 
 }  // namespace traj::cli

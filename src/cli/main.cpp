@@ -24,7 +24,8 @@ constexpr Command kCommands[] = {{"run", traj::cli::setup_run},     {"summary", 
                                  {"terminal", traj::cli::setup_terminal}, {"plot", traj::cli::setup_plot},
                                  {"sweep", traj::cli::setup_sweep}, {"aim", traj::cli::setup_aim},
                                  {"montecarlo", traj::cli::setup_montecarlo}, {"table", traj::cli::setup_table},
-                                 {"schema", traj::cli::setup_schema}, {"help", traj::cli::setup_help}};
+                                 {"schema", traj::cli::setup_schema}, {"help", traj::cli::setup_help},
+                                 {"completion", traj::cli::setup_completion}};
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -35,11 +36,12 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "traj 0.1.0");
   // Start-up: when argv[1] names a subcommand (other than help), only its
   // options are built; the parse is the same, since exactly one subcommand is
-  // taken. Otherwise (--help, --version, help, a typo) all of them are, for
-  // the help text and the "did you mean".
+  // taken. Otherwise (--help, --version, help, completion, a typo) all of
+  // them are, for the help text, the completion script and the "did you mean".
   const Command* invoked = nullptr;
   for (const Command& c : kCommands) {
-    if (argc > 1 && std::strcmp(argv[1], c.name) == 0 && std::strcmp(c.name, "help") != 0) invoked = &c;
+    const bool needs_all = std::strcmp(c.name, "help") == 0 || std::strcmp(c.name, "completion") == 0;
+    if (argc > 1 && std::strcmp(argv[1], c.name) == 0 && !needs_all) invoked = &c;
   }
   std::vector<Action> actions;
   for (const Command& c : kCommands) {

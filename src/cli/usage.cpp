@@ -33,9 +33,11 @@ std::vector<const CLI::App*> all_subcommands(const CLI::App& app) {
   return app.get_subcommands([](const CLI::App*) { return true; });
 }
 
+// The subcommands a user is shown (not the hidden `completion`).
 std::vector<std::string> subcommand_names(const CLI::App& app) {
   std::vector<std::string> names;
-  for (const CLI::App* s : all_subcommands(app)) names.push_back(s->get_name());
+  for (const CLI::App* s : all_subcommands(app))
+    if (!s->get_group().empty()) names.push_back(s->get_name());
   return names;
 }
 

@@ -82,6 +82,9 @@ const Usage kUsage[] = {
      "traj help: unknown subcommand \"nosuch\" (subcommands: run, summary, terminal, plot, sweep, aim, montecarlo, table, schema, help)"},
     {"HelpClose", {"help", "summry"}, "traj help: unknown subcommand \"summry\"; did you mean \"summary\"?"},
     {"SchemaExtra", {"schema", "extra"}, "traj schema: unexpected argument \"extra\""},
+    {"CompletionNoShell", {"completion"}, "traj completion: shell is required (SHELL:{bash,zsh})"},
+    {"CompletionUnknownShell", {"completion", "fish"},
+     "traj completion: shell: must be one of bash, zsh, got \"fish\"; did you mean \"bash\"?"},
     // Values with units of the wrong dimension, or mixed with bare numbers, name the option.
     {"VaryWrongUnit", {"sweep", "--set", kSpeed, "--vary", "launch.speed=50 kg,60 kg"},
      "traj: --vary launch.speed=50 kg,60 kg: unit \"kg\" is a mass, expected a speed (e.g. m/s)"},
