@@ -76,8 +76,12 @@ if(TRAJ_REFERENCE_PYTHON)
   add_test(NAME reference.g7_point_mass COMMAND ${TRAJ_REFERENCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reference/compare_table.py
                                                 $<TARGET_FILE:traj> ${PROJECT_SOURCE_DIR})
   set_tests_properties(reference.g7_point_mass PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  # traj schema against the parser on every shipped scenario (Debian's python3-jsonschema; skips, 77, without it).
+  add_test(NAME schema.validate COMMAND ${TRAJ_REFERENCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_schema.py
+                                        $<TARGET_FILE:traj> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/schema)
+  set_tests_properties(schema.validate PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
 else()
-  message(STATUS "python3 not found: the reference test reference.g7_point_mass is not registered")
+  message(STATUS "python3 not found: the tests reference.g7_point_mass and schema.validate are not registered")
 endif()
 
 # Hardening (docs/development.md "Hardening"): numerical extremes and output safety, each
@@ -94,6 +98,12 @@ foreach(bad ${TRAJ_BAD_INPUTS})
   add_test(NAME bad_input.${stem} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/check.sh $<TARGET_FILE:traj> ${bad})
   set_tests_properties(bad_input.${stem} PROPERTIES TIMEOUT 60)
 endforeach()
+
+# Shell completion: the generated bash script's candidates for typical command
+# lines (subcommands, options, option values, scenario keys after --set/--vary).
+add_test(NAME completion.bash COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion/check_bash.sh
+                                      ${PROJECT_BINARY_DIR}/completions/traj.bash ${PROJECT_BINARY_DIR}/completions/_traj)
+set_tests_properties(completion.bash PROPERTIES TIMEOUT 60)
 
 # --shard: four shards through GNU parallel concatenate to the single run
 # (skips, 77, without parallel); --shard auto from Slurm/Kubernetes variables.
