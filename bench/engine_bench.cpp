@@ -14,10 +14,13 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "bullet.hpp"
 #include "golf.hpp"
 #include "rocket.hpp"
+#include "traj/ensemble.hpp"
 
 namespace {
 
@@ -165,5 +168,48 @@ void BM_OdeintRocket(benchmark::State& state) { odeint_run(state, rocket::odeint
 BENCHMARK(BM_OdeintRocket)->Arg(9)->Arg(10)->Arg(11);
 
 }  // namespace
+
+// Ensembles: 256 spin-golf shots (the Monte Carlo case of bench/run_all.sh:
+// Nathan's C_L and C_D fits, 300 rad/s backspin, launch speed 64..76 m/s and
+// angle 11..13 deg), solved one by one with solve() and together with
+// solve_many() (SIMD lanes); trajectories/s in `shots_per_s`. The two give the
+// same figures (tests/unit/ensemble_test.cpp).
+std::vector<traj::Problem> ensemble_problems(int tol) {
+  std::vector<traj::Problem> ps;
+  for (int i = 0; i < 256; ++i) {
+    traj::Problem p = golf::problem(std::pow(10.0, -tol), traj::Method::dop853);
+    traj::SpinDef s;
+    s.rate = 300.0;
+    s.model = traj::NathanLift{};
+    p.spin = s;
+    const double v = 64.0 + 12.0 * i / 255.0, a = (11.0 + 2.0 * ((i * 37) % 256) / 255.0) * std::numbers::pi / 180;
+    p.launch.velocity = v * traj::Vec3(std::cos(a), std::sin(a), 0);
+    ps.push_back(p);
+  }
+  return ps;
+}
+
+void BM_EnsembleOneByOne(benchmark::State& state) {
+  const std::vector<traj::Problem> ps = ensemble_problems(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    for (const traj::Problem& p : ps) benchmark::DoNotOptimize(traj::solve(p, {}, nullptr));
+  }
+  state.counters["shots_per_s"] =
+      benchmark::Counter(static_cast<double>(ps.size()), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_EnsembleOneByOne)->Arg(11);
+
+void BM_EnsembleLanes(benchmark::State& state) {
+  const std::vector<traj::Problem> ps = ensemble_problems(static_cast<int>(state.range(0)));
+  std::vector<traj::Summary> out(ps.size());
+  for (auto _ : state) {
+    traj::solve_many(ps, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.counters["shots_per_s"] =
+      benchmark::Counter(static_cast<double>(ps.size()), benchmark::Counter::kIsIterationInvariantRate);
+  state.SetLabel(std::string(traj::ensemble_isa()));
+}
+BENCHMARK(BM_EnsembleLanes)->Arg(11);
 
 BENCHMARK_MAIN();
