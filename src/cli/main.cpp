@@ -11,6 +11,7 @@
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "manual.hpp"
 #include "signals.hpp"
 #include "usage.hpp"
 #include "traj/io/error.hpp"
@@ -19,12 +20,14 @@ namespace {
 struct Command {
   const char* name;
   traj::cli::Action (*setup)(CLI::App&);
+  bool needs_all = false;  // works on the other subcommands' definitions
 };
 constexpr Command kCommands[] = {{"run", traj::cli::setup_run},     {"summary", traj::cli::setup_summary},
                                  {"terminal", traj::cli::setup_terminal}, {"plot", traj::cli::setup_plot},
                                  {"sweep", traj::cli::setup_sweep}, {"aim", traj::cli::setup_aim},
                                  {"montecarlo", traj::cli::setup_montecarlo}, {"table", traj::cli::setup_table},
-                                 {"help", traj::cli::setup_help}};
+                                 {"help", traj::cli::setup_help, true},
+                                 {"manpage", traj::cli::setup_manpage, true}};
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -35,16 +38,17 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "traj 0.1.0");
   // Start-up: when argv[1] names a subcommand (other than help), only its
   // options are built; the parse is the same, since exactly one subcommand is
-  // taken. Otherwise (--help, --version, help, a typo) all of them are, for
-  // the help text and the "did you mean".
+  // taken. Otherwise (--help, --version, help, manpage, a typo) all of them
+  // are, for the help text, the man page and the "did you mean".
   const Command* invoked = nullptr;
   for (const Command& c : kCommands) {
-    if (argc > 1 && std::strcmp(argv[1], c.name) == 0 && std::strcmp(c.name, "help") != 0) invoked = &c;
+    if (argc > 1 && std::strcmp(argv[1], c.name) == 0 && !c.needs_all) invoked = &c;
   }
   std::vector<Action> actions;
   for (const Command& c : kCommands) {
     if (!invoked || invoked == &c) actions.push_back(c.setup(app));
   }
+  add_help_footers(app);
   try {
     if (const std::optional<int> rc = parse_command_line(app, argc, argv)) return *rc;
     for (const Action& a : actions) {

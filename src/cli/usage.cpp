@@ -29,8 +29,9 @@ std::string suggest(std::string_view word, const std::vector<std::string>& names
   return io::closest(word, views);
 }
 
+// Those the help lists (not the hidden `manpage`).
 std::vector<const CLI::App*> all_subcommands(const CLI::App& app) {
-  return app.get_subcommands([](const CLI::App*) { return true; });
+  return app.get_subcommands([](const CLI::App* s) { return !s->get_group().empty(); });
 }
 
 std::vector<std::string> subcommand_names(const CLI::App& app) {
