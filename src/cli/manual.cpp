@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <memory>
 #include <system_error>
+#include <vector>
 #include <string>
 #include <string_view>
 
@@ -148,10 +149,13 @@ std::string option_tag(const CLI::Option* o) {
 }
 
 std::string option_text(const CLI::Option* o) {
+  std::vector<std::string> notes;
+  if (o->get_required()) notes.push_back("required");
+  for (const CLI::Option* x : o->get_excludes()) notes.push_back("not with " + x->get_name());
+  for (const CLI::Option* x : o->get_needs()) notes.push_back("needs " + x->get_name());
   std::string text = o->get_description();
-  if (o->get_required()) text += " Required.";
-  for (const CLI::Option* x : o->get_excludes()) text += " Not with " + x->get_name() + ".";
-  for (const CLI::Option* x : o->get_needs()) text += " Needs " + x->get_name() + ".";
+  for (std::size_t i = 0; i < notes.size(); ++i) text += (i == 0 ? " (" : "; ") + notes[i];
+  if (!notes.empty()) text += ")";
   return roff(text);
 }
 
