@@ -121,7 +121,68 @@ else()
 endif()
 traj_warnings(traj)
 
-install(TARGETS traj RUNTIME DESTINATION bin)
+# --- install and package (README "Install"). -----------------------------------
+# bin/traj; its man page; data/ (drag tables, motors) in share/traj/data; the
+# scenarios as examples in share/doc/traj/examples/scenarios, with a data/ link
+# beside them so their "../data/..." paths resolve as in the source tree.
+include(GNUInstallDirs)
+set(TRAJ_EXAMPLES_DOCDIR "${CMAKE_INSTALL_DOCDIR}/examples")
+file(RELATIVE_PATH TRAJ_EXAMPLES_FROM_BIN "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_DOCDIR}/examples")
+set_source_files_properties(src/cli/manual.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TRAJ_EXAMPLES_DOCDIR=\"${TRAJ_EXAMPLES_DOCDIR}\";TRAJ_EXAMPLES_FROM_BIN=\"${TRAJ_EXAMPLES_FROM_BIN}\"")
+
+# traj(1) from the same CLI11 definitions as --help (src/cli/manual.cpp), gzipped as
+# Debian installs man pages.
+set(TRAJ_MANPAGE "${PROJECT_BINARY_DIR}/traj.1")
+add_custom_command(OUTPUT "${TRAJ_MANPAGE}" "${TRAJ_MANPAGE}.gz"
+                   COMMAND traj manpage -o "${TRAJ_MANPAGE}"
+                   COMMAND gzip -9nkf "${TRAJ_MANPAGE}"
+                   DEPENDS traj
+                   COMMENT "Writing the man page traj.1" VERBATIM)
+add_custom_target(traj_manpage ALL DEPENDS "${TRAJ_MANPAGE}" "${TRAJ_MANPAGE}.gz")
+
+install(TARGETS traj RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES "${TRAJ_MANPAGE}.gz" DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/traj/data)
+install(DIRECTORY scenarios DESTINATION ${TRAJ_EXAMPLES_DOCDIR})
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs FILES_MATCHING PATTERN "*.svg")
+file(RELATIVE_PATH TRAJ_EXAMPLES_DATA_LINK "${CMAKE_INSTALL_FULL_DOCDIR}/examples"
+     "${CMAKE_INSTALL_FULL_DATADIR}/traj/data")
+install(CODE "file(CREATE_LINK \"${TRAJ_EXAMPLES_DATA_LINK}\"
+  \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${TRAJ_EXAMPLES_DOCDIR}/data\" SYMBOLIC)
+message(STATUS \"Installing: \$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${TRAJ_EXAMPLES_DOCDIR}/data -> ${TRAJ_EXAMPLES_DATA_LINK}\")")
+
+# cpack -G DEB: build/traj_VERSION_ARCH.deb (tests/package checks it).
+if(TRAJ_TOP_LEVEL)
+  set(CPACK_PACKAGE_NAME traj)
+  set(CPACK_PACKAGE_VENDOR "traj")
+  set(TRAJ_DEB_MAINTAINER "traj maintainers <maintainers@traj.invalid>" CACHE STRING
+      "The Maintainer field of the .deb (Name <address>)")
+  set(CPACK_PACKAGE_CONTACT "${TRAJ_DEB_MAINTAINER}")
+  set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "projectile trajectory calculator (closed forms, drag, spin, rockets)")
+  set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION_SUMMARY}
+ traj computes projectile flights from JSON scenarios: the closed forms without
+ drag, and an integrator with drag (standard drag functions, C_D tables),
+ wind, atmosphere, spin (Magnus lift), Earth's rotation, rockets with staging
+ and recovery devices. It writes summaries, trajectories and range tables as
+ CSV or JSON, SVG plots, firing solutions, sweeps and Monte Carlo dispersion.")
+  set(CPACK_DEBIAN_PACKAGE_SECTION science)
+  set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
+  set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+  set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+  set(CPACK_STRIP_FILES ON)
+  # Depends: none for the static-pie traj (it loads no shared library); otherwise computed
+  # by dpkg-shlibdeps (libc6 for static-runtime). CPack runs `file` on every packaged file
+  # to find the ELF ones (20 s under load), so only when there is something to find.
+  if(TRAJ_LINK STREQUAL "static" AND NOT TRAJ_SANITIZE AND NOT TRAJ_FUZZ)
+    set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS OFF)
+  else()
+    set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+  endif()
+  set(CPACK_GENERATOR DEB)
+  include(CPack)
+endif()
 
 if(TRAJ_BUILD_TESTS)
   enable_testing()

@@ -5,7 +5,8 @@
 # TRAJ_SKIP_ASAN=1 skips the sanitizer pass (a quick local run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-./scripts/deps.sh libbenchmark-dev libboost-dev libxml2-utils chromium python3 python3-scipy parallel
+./scripts/deps.sh libbenchmark-dev libboost-dev libxml2-utils chromium python3 python3-scipy parallel \
+  groff-base dpkg-dev file
 jobs=$(nproc)
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DTRAJ_WERROR=ON -DTRAJ_BUILD_BENCH=ON >/dev/null
 cmake --build build -j "$jobs"

@@ -51,6 +51,22 @@ foreach(sc ${TRAJ_SCENARIOS})
   add_test(NAME scenario.${stem}.run COMMAND traj run ${sc} -o ${CMAKE_CURRENT_BINARY_DIR}/${stem}.csv)
 endforeach()
 
+# The manual (src/cli/manual.cpp): traj.1 renders with groff -ww without a warning and
+# names every option of every subcommand; each --help ends with its two examples, and
+# each example runs with exit 0 from a directory of scenarios/ and data/.
+foreach(mode manpage examples)
+  add_test(NAME manual.${mode} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/manual/check_manual.sh $<TARGET_FILE:traj>
+                                       ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/traj.1 ${mode})
+  set_tests_properties(manual.${mode} PROPERTIES TIMEOUT 120)
+endforeach()
+
+# The Debian package (cpack -G DEB), checked in a scratch root. Release builds only: the
+# package is of the Release traj (~5-15 s, mostly cpack).
+if(NOT TRAJ_SANITIZE AND NOT TRAJ_FUZZ)
+  add_test(NAME package.deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/check_deb.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(package.deb PROPERTIES TIMEOUT 300)
+endif()
+
 # Pictures: traj plot's SVG parses as XML with the expected elements (xmllint),
 # and renders inside its frame in headless Chromium. Each skips (77) without its tool.
 add_test(NAME plot.svg_xml COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/plot/check_svg.sh $<TARGET_FILE:traj>
