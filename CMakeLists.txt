@@ -161,12 +161,13 @@ if(TRAJ_TOP_LEVEL)
       "The Maintainer field of the .deb (Name <address>)")
   set(CPACK_PACKAGE_CONTACT "${TRAJ_DEB_MAINTAINER}")
   set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "projectile trajectory calculator (closed forms, drag, spin, rockets)")
-  set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION_SUMMARY}
- traj computes projectile flights from JSON scenarios: the closed forms without
- drag, and an integrator with drag (standard drag functions, C_D tables),
- wind, atmosphere, spin (Magnus lift), Earth's rotation, rockets with staging
- and recovery devices. It writes summaries, trajectories and range tables as
- CSV or JSON, SVG plots, firing solutions, sweeps and Monte Carlo dispersion.")
+  # The extended description below the summary line (CPack indents each line).
+  string(CONCAT CPACK_DEBIAN_PACKAGE_DESCRIPTION
+    "traj computes projectile flights from JSON scenarios: the closed forms without\n"
+    "drag, and an integrator with drag (standard drag functions, C_D tables),\n"
+    "wind, atmosphere, spin (Magnus lift), Earth's rotation, rockets with staging\n"
+    "and recovery devices. It writes summaries, trajectories and range tables as\n"
+    "CSV or JSON, SVG plots, firing solutions, sweeps and Monte Carlo dispersion.")
   set(CPACK_DEBIAN_PACKAGE_SECTION science)
   set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
   set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
