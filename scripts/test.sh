@@ -20,8 +20,8 @@ if [ "${TRAJ_SKIP_ASAN:-0}" != 1 ]; then
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" \
     -DTRAJ_WERROR=ON -DTRAJ_SANITIZE=ON >/dev/null
   cmake --build build-asan -j "$jobs"
-  # The documentation examples are checked once, in the Release pass: under the
-  # sanitizers each of their ~110 traj starts costs 0.3 s, and they test the
-  # docs, not memory safety (the CLI suites run here).
-  ctest --test-dir build-asan -j "$jobs" --output-on-failure -E '^doc_examples$'
+  # The documentation and manual examples are checked once, in the Release
+  # pass: under the sanitizers each of their ~130 traj starts costs 0.3 s, and
+  # they test the docs, not memory safety (the CLI suites run here).
+  ctest --test-dir build-asan -j "$jobs" --output-on-failure -E '^(doc_examples|manual\.examples)$'
 fi
