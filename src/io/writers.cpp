@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <variant>
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 namespace traj::io {
@@ -355,29 +356,33 @@ void append_number(std::string& out, double v, std::string_view if_not_finite, i
   }
   if (v == 0.0) v = 0.0;  // no "-0"
   if (digits < 0) digits = significant_digits();
-  if (digits == 0) {
-    fmt::format_to(std::back_inserter(out), "{}", v);
-  } else {
-    fmt::format_to(std::back_inserter(out), "{:.{}g}", v, digits);
-  }
+  // Compiled format strings: the same fmt writer as "{}" (so the same text), without
+  // parsing the format string for every number; into a local buffer, then one append.
+  char buf[64];
+  const char* end = digits == 0 ? fmt::format_to(buf, FMT_COMPILE("{}"), v)
+                                : fmt::format_to(buf, FMT_COMPILE("{:.{}g}"), v, digits);
+  out.append(buf, static_cast<std::size_t>(end - buf));
 }
 
 void append_json_string(std::string& out, std::string_view s) {
   out += '"';
-  for (const char ch : s) {
+  // Runs of characters that need no escape go in one append.
+  const auto plain = [](char ch) { return static_cast<unsigned char>(ch) >= 0x20 && ch != '"' && ch != '\\'; };
+  for (std::size_t i = 0; i < s.size();) {
+    std::size_t j = i;
+    while (j < s.size() && plain(s[j])) ++j;
+    out.append(s.data() + i, j - i);
+    if (j == s.size()) break;
+    const char ch = s[j];
     const auto u = static_cast<unsigned char>(ch);
+    i = j + 1;
     switch (ch) {
       case '"': out += "\\\""; break;
       case '\\': out += "\\\\"; break;
       case '\n': out += "\\n"; break;
       case '\r': out += "\\r"; break;
       case '\t': out += "\\t"; break;
-      default:
-        if (u < 0x20) {
-          fmt::format_to(std::back_inserter(out), "\\u{:04x}", u);
-        } else {
-          out += ch;
-        }
+      default: fmt::format_to(std::back_inserter(out), "\\u{:04x}", u);  // another control character
     }
   }
   out += '"';
@@ -475,13 +480,15 @@ JsonWriter& JsonWriter::value(std::nullptr_t) {
 
 JsonWriter& JsonWriter::signed_value(std::int64_t v) {
   separate();
-  fmt::format_to(std::back_inserter(out_), "{}", v);
+  const fmt::format_int text(v);
+  out_.append(text.data(), text.size());
   return *this;
 }
 
 JsonWriter& JsonWriter::unsigned_value(std::uint64_t v) {
   separate();
-  fmt::format_to(std::back_inserter(out_), "{}", v);
+  const fmt::format_int text(v);
+  out_.append(text.data(), text.size());
   return *this;
 }
 
@@ -658,7 +665,8 @@ void append_summary_csv(std::string& out, const Scenario& s, const Summary& sum)
     if (const auto* d = std::get_if<double>(&v)) {
       append_number(out, *d, "");
     } else if (const auto* n = std::get_if<long>(&v)) {
-      fmt::format_to(std::back_inserter(out), "{}", *n);
+      const fmt::format_int text(*n);
+      out.append(text.data(), text.size());
     } else if (const auto* t = std::get_if<std::string_view>(&v)) {
       append_csv_field(out, *t);
     }  // std::monostate: an empty field
