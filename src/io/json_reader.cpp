@@ -13,8 +13,12 @@ namespace traj::io::detail {
 std::string join_path(std::string_view parent, std::string_view key) {
   if (parent.empty()) return std::string(key);
   if (key.empty()) return std::string(parent);  // fail("", ...) names the object itself
-  if (!key.empty() && key.front() == '[') return fmt::format("{}{}", parent, key);
-  return fmt::format("{}.{}", parent, key);
+  std::string out;
+  out.reserve(parent.size() + 1 + key.size());
+  out += parent;
+  if (key.front() != '[') out += '.';
+  out += key;
+  return out;
 }
 
 
@@ -76,22 +80,31 @@ std::string closest(std::string_view word, std::span<const std::string_view> can
 
 namespace traj::io::detail {
 
-double quantity_value(const json& v, Dim d, UnitSystem u, const std::string& path) {
+namespace {
+// quantity_value, with the path built only for a message: `path()` gives it.
+template <class Path>
+double quantity_at(const json& v, Dim d, UnitSystem u, const Path& path) {
   if (v.is_number()) {
     const double x = v.get<double>();
-    if (!std::isfinite(x)) throw InputError(fmt::format("{}: must be finite, got {}", path, v.dump()));
+    if (!std::isfinite(x)) throw InputError(fmt::format("{}: must be finite, got {}", path(), v.dump()));
     const double si = to_si(x, d, u);
-    if (!std::isfinite(si)) throw InputError(fmt::format("{}: value out of range, got {}", path, v.dump()));
+    if (!std::isfinite(si)) throw InputError(fmt::format("{}: value out of range, got {}", path(), v.dump()));
     return si;
   }
-  if (v.is_string()) return parse_quantity(v.get_ref<const std::string&>(), d, u, path);
-  throw InputError(fmt::format("{}: expected a number or a string with a unit, got {}", path, describe(v)));
+  if (v.is_string()) return parse_quantity(v.get_ref<const std::string&>(), d, u, path());
+  throw InputError(fmt::format("{}: expected a number or a string with a unit, got {}", path(), describe(v)));
+}
+}  // namespace
+
+double quantity_value(const json& v, Dim d, UnitSystem u, const std::string& path) {
+  return quantity_at(v, d, u, [&]() -> const std::string& { return path; });
 }
 
 Reader::Reader(const json& j, std::string path, UnitSystem units) : j_(j), path_(std::move(path)), units_(units) {
   if (!j_.is_object()) {
     throw InputError(fmt::format("{}: expected an object, got {}", path_.empty() ? "scenario" : path_, describe(j_)));
   }
+  object_ = &j_.get_ref<const json::object_t&>();
 }
 
 void Reader::allow(std::initializer_list<std::string_view> keys) const {
@@ -106,22 +119,30 @@ void Reader::allow(std::initializer_list<std::string_view> keys) const {
   }
 }
 
-bool Reader::has(std::string_view key) const { return j_.contains(key) && !j_.at(std::string(key)).is_null(); }
-
-const json& Reader::at(std::string_view key) const {
-  if (!has(key)) throw InputError(fmt::format("{}: required", path(key)));
-  return j_.at(std::string(key));
+const json* Reader::find(std::string_view key) const {
+  const auto it = object_->find(key);  // std::less<>: no std::string made for the key
+  return it == object_->end() || it->second.is_null() ? nullptr : &it->second;
 }
 
-double Reader::quantity(std::string_view key, Dim d) const { return quantity_value(at(key), d, units_, path(key)); }
+bool Reader::has(std::string_view key) const { return find(key) != nullptr; }
+
+const json& Reader::at(std::string_view key) const {
+  if (const json* v = find(key)) return *v;
+  throw InputError(fmt::format("{}: required", path(key)));
+}
+
+double Reader::quantity(std::string_view key, Dim d) const {
+  return quantity_at(at(key), d, units_, [&] { return path(key); });
+}
 
 std::optional<double> Reader::opt_quantity(std::string_view key, Dim d) const {
-  if (!has(key)) return std::nullopt;
-  return quantity(key, d);
+  const json* v = find(key);
+  if (!v) return std::nullopt;
+  return quantity_at(*v, d, units_, [&] { return path(key); });
 }
 
 double Reader::quantity_or(std::string_view key, Dim d, double fallback_si) const {
-  return has(key) ? quantity(key, d) : fallback_si;
+  return opt_quantity(key, d).value_or(fallback_si);
 }
 
 Vec3 Reader::vec3(std::string_view key, Dim d) const {
@@ -131,7 +152,7 @@ Vec3 Reader::vec3(std::string_view key, Dim d) const {
   }
   Vec3 out;
   for (int i = 0; i < 3; ++i) {
-    out[i] = quantity_value(v[static_cast<std::size_t>(i)], d, units_, fmt::format("{}[{}]", path(key), i));
+    out[i] = quantity_at(v[static_cast<std::size_t>(i)], d, units_, [&] { return fmt::format("{}[{}]", path(key), i); });
   }
   return out;
 }
@@ -148,15 +169,16 @@ std::optional<std::string> Reader::opt_string(std::string_view key) const {
 }
 
 bool Reader::boolean_or(std::string_view key, bool fallback) const {
-  if (!has(key)) return fallback;
-  const json& v = at(key);
-  if (!v.is_boolean()) throw InputError(fmt::format("{}: expected true or false, got {}", path(key), describe(v)));
-  return v.get<bool>();
+  const json* v = find(key);
+  if (!v) return fallback;
+  if (!v->is_boolean()) throw InputError(fmt::format("{}: expected true or false, got {}", path(key), describe(*v)));
+  return v->get<bool>();
 }
 
 long Reader::integer_or(std::string_view key, long fallback) const {
-  if (!has(key)) return fallback;
-  const json& v = at(key);
+  const json* found = find(key);
+  if (!found) return fallback;
+  const json& v = *found;
   if (v.is_number_integer() || v.is_number_unsigned()) {
     if (v.is_number_unsigned() && v.get<unsigned long long>() > 1'000'000'000'000ULL) fail(key, "too large");
     return v.get<long>();
