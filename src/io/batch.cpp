@@ -46,17 +46,26 @@ bool DocumentReader::read_line(std::string& line) {
   int c = 0;
   bool any = false;
   newline_ = false;
+  // Characters gather in a block and join the line a block at a time.
+  char block[512];
+  std::size_t n = 0;
+  const auto flush = [&]() {
+    line.append(block, n);
+    n = 0;
+    if (line.size() > kMaxFileBytes || (!jsonl_ && bytes_ + line.size() > kMaxFileBytes)) {
+      throw IoError(fmt::format("{}: larger than 64 MiB", path_));
+    }
+  };
   while ((c = getc_unlocked(f_)) != EOF) {
     any = true;
     if (c == '\n') {
       newline_ = true;
       break;
     }
-    line.push_back(static_cast<char>(c));
-    if (line.size() > kMaxFileBytes || (!jsonl_ && bytes_ + line.size() > kMaxFileBytes)) {
-      throw IoError(fmt::format("{}: larger than 64 MiB", path_));
-    }
+    block[n++] = static_cast<char>(c);
+    if (n == sizeof block) flush();
   }
+  flush();
   if (std::ferror(f_)) throw IoError(fmt::format("{}: read error: {}", path_, std::strerror(errno)));
   if (!any) return false;
   bytes_ += line.size() + 1;
@@ -111,11 +120,10 @@ bool DocumentReader::next(Document& d) {
 
 void parse_document_entries(const Document& d, const std::vector<Override>& overrides,
                             std::vector<BatchEntry>& out) {
-  const std::string where = location(d);
   SourceInfo src{d.source, d.base_dir};
   json doc;
   try {
-    doc = detail::parse_document(d.text, where);
+    doc = detail::parse_document(d.text, d.source, d.line);
   } catch (const InputError& e) {
     out.push_back(BatchEntry{std::nullopt, e.what(), d.index, false});
     return;
@@ -128,13 +136,13 @@ void parse_document_entries(const Document& d, const std::vector<Override>& over
       for (const Override& o : overrides) detail::apply_scenario_override(j, o);
       e.scenario = detail::build_scenario(j, prefix, src, index);
     } catch (const InputError& err) {
-      e.error = fmt::format("{}: {}", where, err.what());
+      e.error = fmt::format("{}: {}", location(d), err.what());
     }
     out.push_back(std::move(e));
   };
   if (doc.is_array()) {
     if (doc.empty()) {
-      out.push_back(BatchEntry{std::nullopt, fmt::format("{}: empty batch: the array holds no scenarios", where), 0,
+      out.push_back(BatchEntry{std::nullopt, fmt::format("{}: empty batch: the array holds no scenarios", location(d)), 0,
                                true});
       return;
     }

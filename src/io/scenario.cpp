@@ -76,32 +76,92 @@ std::string line_col(std::string_view text, std::size_t end) {
   return fmt::format("{}:{}", line, col);
 }
 
-// The parser's walk, for duplicate keys: the open objects and arrays, the
-// keys each object has seen, and the path to the current value.
-struct Walk {
-  struct Frame {
-    bool object = true;
-    std::vector<std::string> keys;  // objects: seen so far (small: a linear search)
-    std::size_t index = 0;          // arrays: the element being read
-  };
-  std::vector<Frame> frames;
+// The DOM builder of parse_document: nlohmann's SAX events into a json
+// value, as json::parse builds it, and a key that an object already holds is
+// an error. The open objects and arrays are kept for the path of that error,
+// which is only built when there is one.
+class StrictDom {
+ public:
+  explicit StrictDom(json& root) : root_(root) {}
 
-  std::string path(std::string_view last) const {
-    std::string out;
-    for (std::size_t i = 0; i + 1 < frames.size(); ++i) {
-      const Frame& f = frames[i];
-      out = f.object ? detail::join_path(out, clip(f.keys.back())) : fmt::format("{}[{}]", out, f.index);
+  bool null() { return value(nullptr); }
+  bool boolean(bool v) { return value(v); }
+  bool number_integer(json::number_integer_t v) { return value(v); }
+  bool number_unsigned(json::number_unsigned_t v) { return value(v); }
+  bool number_float(json::number_float_t v, const std::string&) { return value(v); }
+  bool string(std::string& v) { return value(v); }
+  bool binary(json::binary_t& v) { return value(std::move(v)); }
+  bool start_object(std::size_t) {
+    open_.push_back({place(json::value_t::object), nullptr});
+    return true;
+  }
+  bool key(std::string& k);
+  bool end_object() { return close(); }
+  bool start_array(std::size_t) {
+    open_.push_back({place(json::value_t::array), nullptr});
+    return true;
+  }
+  bool end_array() { return close(); }
+  template <class Exception>
+  bool parse_error(std::size_t, const std::string&, const Exception& e) {
+    throw e;  // as json::parse: the parse_error (or out_of_range) caught by parse_document
+  }
+
+ private:
+  struct Open {
+    json* node;
+    const std::string* key;  // objects: the key whose value is being read
+  };
+  template <class V>
+  bool value(V&& v) {
+    place(std::forward<V>(v));
+    return true;
+  }
+  template <class V>
+  json* place(V&& v) {
+    if (open_.empty()) {
+      root_ = json(std::forward<V>(v));
+      return &root_;
     }
-    return detail::join_path(out, clip(last));
+    Open& top = open_.back();
+    if (top.node->is_array()) return &top.node->get_ref<json::array_t&>().emplace_back(std::forward<V>(v));
+    *slot_ = json(std::forward<V>(v));
+    return slot_;
   }
-  void value_done() {
-    if (!frames.empty() && !frames.back().object) ++frames.back().index;
+  bool close() {
+    open_.pop_back();
+    return true;
   }
+  std::string path(std::string_view last) const;
+
+  json& root_;
+  std::vector<Open> open_;
+  json* slot_ = nullptr;  // the value of the last key
 };
 
 struct DuplicateKey {
   std::string path;
 };
+
+bool StrictDom::key(std::string& k) {
+  Open& top = open_.back();
+  const auto [it, added] = top.node->get_ref<json::object_t&>().try_emplace(k);
+  if (!added) throw DuplicateKey{path(k)};
+  top.key = &it->first;
+  slot_ = &it->second;
+  return true;
+}
+
+// "launch.speed", "[2].wind[1]": the keys and indices of the open containers, then `last`.
+std::string StrictDom::path(std::string_view last) const {
+  std::string out;
+  for (std::size_t i = 0; i + 1 < open_.size(); ++i) {
+    const Open& o = open_[i];
+    out = o.key ? detail::join_path(out, clip(*o.key))
+                : fmt::format("{}[{}]", out, o.node->get_ref<const json::array_t&>().size() - 1);
+  }
+  return detail::join_path(out, clip(last));
+}
 
 }  // namespace
 
@@ -114,42 +174,26 @@ Override parse_override(std::string_view text) {
 }
 
 namespace detail {
-json parse_document(std::string_view text, const std::string& name) {
+json parse_document(std::string_view text, std::string_view source, std::size_t line) {
+  // For messages only: no string is built for a document that parses.
+  const auto name = [&]() { return line > 0 ? fmt::format("{}:{}", source, line) : std::string(source); };
   // JSON text has no NUL byte; one would end the document early in a C string.
   if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
-    throw InputError(fmt::format("{}:{}: malformed JSON: a NUL byte", name, line_col(text, nul)));
+    throw InputError(fmt::format("{}:{}: malformed JSON: a NUL byte", name(), line_col(text, nul)));
   }
-  Walk walk;
-  const json::parser_callback_t strict = [&walk](int, json::parse_event_t event, json& parsed) {
-    switch (event) {
-      case json::parse_event_t::object_start: walk.frames.push_back({true, {}, 0}); break;
-      case json::parse_event_t::array_start: walk.frames.push_back({false, {}, 0}); break;
-      case json::parse_event_t::key: {
-        const std::string& k = parsed.get_ref<const std::string&>();
-        auto& keys = walk.frames.back().keys;
-        if (std::find(keys.begin(), keys.end(), k) != keys.end()) throw DuplicateKey{walk.path(k)};
-        keys.push_back(k);
-        break;
-      }
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
-        walk.frames.pop_back();
-        walk.value_done();
-        break;
-      case json::parse_event_t::value: walk.value_done(); break;
-    }
-    return true;
-  };
+  json doc;
+  StrictDom dom(doc);
   try {
-    return json::parse(text.begin(), text.end(), strict);
+    json::sax_parse(text.begin(), text.end(), &dom);
+    return doc;
   } catch (const DuplicateKey& d) {
-    throw InputError(fmt::format("{}: {}: duplicate key (each key may appear once in an object)", name, d.path));
+    throw InputError(fmt::format("{}: {}: duplicate key (each key may appear once in an object)", name(), d.path));
   } catch (const json::parse_error& e) {
-    throw InputError(parse_error_message(text, e, name));
+    throw InputError(parse_error_message(text, e, name()));
   } catch (const json::exception& e) {  // e.g. out_of_range: number overflow parsing '1e400'
     std::string what = e.what();
     if (const std::size_t p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
-    throw InputError(fmt::format("{}: malformed JSON: {}", name, what));
+    throw InputError(fmt::format("{}: malformed JSON: {}", name(), what));
   }
 }
 Scenario build_scenario(const json& j, const std::string& prefix, const SourceInfo& src, std::size_t index) {

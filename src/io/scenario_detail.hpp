@@ -1,6 +1,7 @@
 #pragma once
 // The scenario parser's steps, for the batch and parameter code in io:
 // parse one JSON document, apply a --set override, build one scenario.
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -9,8 +10,9 @@
 
 namespace traj::io::detail {
 
-// Throws InputError "name:line:col: malformed JSON: ...".
-json parse_document(std::string_view text, const std::string& name);
+// Throws InputError "name:line:col: malformed JSON: ...", the name being
+// "source:line" for a line of a file (line > 0), else the source.
+json parse_document(std::string_view text, std::string_view source, std::size_t line = 0);
 // Validates one scenario object; errors name `prefix` + the JSON path (not the source).
 Scenario build_scenario(const json& j, const std::string& prefix, const SourceInfo& src, std::size_t index);
 void apply_scenario_override(json& doc, const Override& o);
