@@ -364,10 +364,34 @@ void append_number(std::string& out, double v, std::string_view if_not_finite, i
   out.append(buf, static_cast<std::size_t>(end - buf));
 }
 
+namespace {
+bool plain_char(char ch) { return static_cast<unsigned char>(ch) >= 0x20 && ch != '"' && ch != '\\'; }
+
+// Short text quoted, between `head` and `tail` (a few characters each), in
+// one append; false (and nothing written) when the text is long or needs an escape.
+constexpr std::size_t kShortText = 64;
+bool append_quoted_short(std::string& out, std::string_view s, std::string_view head = {}, std::string_view tail = {}) {
+  if (s.size() > kShortText) return false;
+  char buf[kShortText + 16];
+  std::size_t n = 0;
+  for (const char ch : head) buf[n++] = ch;
+  buf[n++] = '"';
+  for (const char ch : s) {
+    if (!plain_char(ch)) return false;
+    buf[n++] = ch;
+  }
+  buf[n++] = '"';
+  for (const char ch : tail) buf[n++] = ch;
+  out.append(buf, n);
+  return true;
+}
+}  // namespace
+
 void append_json_string(std::string& out, std::string_view s) {
+  if (append_quoted_short(out, s)) return;
   out += '"';
   // Runs of characters that need no escape go in one append.
-  const auto plain = [](char ch) { return static_cast<unsigned char>(ch) >= 0x20 && ch != '"' && ch != '\\'; };
+  const auto plain = plain_char;
   for (std::size_t i = 0; i < s.size();) {
     std::size_t j = i;
     while (j < s.size() && plain(s[j])) ++j;
@@ -445,6 +469,15 @@ JsonWriter& JsonWriter::end_array() {
 }
 
 JsonWriter& JsonWriter::key(std::string_view k) {
+  if (!pretty_ && !after_key_ && depth_ > 0) {
+    // The common case in one append: the comma (unless first), the key and the colon.
+    const std::uint64_t bit = std::uint64_t{1} << (depth_ - 1);
+    if (append_quoted_short(out_, k, (has_elements_ & bit) != 0 ? "," : "", ":")) {
+      has_elements_ |= bit;
+      after_key_ = true;
+      return *this;
+    }
+  }
   separate();
   append_json_string(out_, k);
   out_ += pretty_ ? ": " : ":";
