@@ -105,6 +105,11 @@ Reader::Reader(const json& j, std::string path, UnitSystem units) : j_(j), path_
     throw InputError(fmt::format("{}: expected an object, got {}", path_.empty() ? "scenario" : path_, describe(j_)));
   }
   object_ = &j_.get_ref<const json::object_t&>();
+  if (object_->size() > kFlat) {
+    flat_size_ = kFlat + 1;
+    return;
+  }
+  for (const auto& [k, v] : *object_) flat_[flat_size_++] = Entry{k, &v};
 }
 
 void Reader::allow(std::initializer_list<std::string_view> keys) const {
@@ -120,6 +125,13 @@ void Reader::allow(std::initializer_list<std::string_view> keys) const {
 }
 
 const json* Reader::find(std::string_view key) const {
+  if (flat_size_ <= kFlat) {
+    for (std::size_t i = 0; i < flat_size_; ++i) {
+      const Entry& e = flat_[i];
+      if (e.key.size() == key.size() && e.key == key) return e.value->is_null() ? nullptr : e.value;
+    }
+    return nullptr;
+  }
   const auto it = object_->find(key);  // std::less<>: no std::string made for the key
   return it == object_->end() || it->second.is_null() ? nullptr : &it->second;
 }

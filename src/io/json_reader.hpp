@@ -1,6 +1,8 @@
 #pragma once
 // Typed, path-aware access to one JSON object of a scenario. Every error
 // names the JSON path; unknown keys are errors with a "did you mean".
+#include <array>
+#include <cstddef>
 #include <initializer_list>
 #include <optional>
 #include <string>
@@ -55,6 +57,15 @@ class Reader {
 
   const json& j_;
   const json::object_t* object_ = nullptr;
+  // A small object's keys and values side by side: a scenario asks for many
+  // keys an object does not have, and a short scan answers faster than the map.
+  static constexpr std::size_t kFlat = 8;
+  struct Entry {
+    std::string_view key;
+    const json* value;
+  };
+  std::array<Entry, kFlat> flat_{};
+  std::size_t flat_size_ = 0;  // kFlat + 1: the object is larger, ask the map
   std::string path_;
   UnitSystem units_;
 };
