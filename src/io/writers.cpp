@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <variant>
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 namespace traj::io {
@@ -355,29 +356,57 @@ void append_number(std::string& out, double v, std::string_view if_not_finite, i
   }
   if (v == 0.0) v = 0.0;  // no "-0"
   if (digits < 0) digits = significant_digits();
-  if (digits == 0) {
-    fmt::format_to(std::back_inserter(out), "{}", v);
-  } else {
-    fmt::format_to(std::back_inserter(out), "{:.{}g}", v, digits);
-  }
+  // Compiled format strings: the same fmt writer as "{}" (so the same text), without
+  // parsing the format string for every number; into a local buffer, then one append.
+  char buf[64];
+  const char* end = digits == 0 ? fmt::format_to(buf, FMT_COMPILE("{}"), v)
+                                : fmt::format_to(buf, FMT_COMPILE("{:.{}g}"), v, digits);
+  out.append(buf, static_cast<std::size_t>(end - buf));
 }
 
-void append_json_string(std::string& out, std::string_view s) {
-  out += '"';
+namespace {
+bool plain_char(char ch) { return static_cast<unsigned char>(ch) >= 0x20 && ch != '"' && ch != '\\'; }
+
+// Short text quoted, between `head` and `tail` (a few characters each), in
+// one append; false (and nothing written) when the text is long or needs an escape.
+constexpr std::size_t kShortText = 64;
+bool append_quoted_short(std::string& out, std::string_view s, std::string_view head = {}, std::string_view tail = {}) {
+  if (s.size() > kShortText) return false;
+  char buf[kShortText + 16];
+  std::size_t n = 0;
+  for (const char ch : head) buf[n++] = ch;
+  buf[n++] = '"';
   for (const char ch : s) {
+    if (!plain_char(ch)) return false;
+    buf[n++] = ch;
+  }
+  buf[n++] = '"';
+  for (const char ch : tail) buf[n++] = ch;
+  out.append(buf, n);
+  return true;
+}
+}  // namespace
+
+void append_json_string(std::string& out, std::string_view s) {
+  if (append_quoted_short(out, s)) return;
+  out += '"';
+  // Runs of characters that need no escape go in one append.
+  const auto plain = plain_char;
+  for (std::size_t i = 0; i < s.size();) {
+    std::size_t j = i;
+    while (j < s.size() && plain(s[j])) ++j;
+    out.append(s.data() + i, j - i);
+    if (j == s.size()) break;
+    const char ch = s[j];
     const auto u = static_cast<unsigned char>(ch);
+    i = j + 1;
     switch (ch) {
       case '"': out += "\\\""; break;
       case '\\': out += "\\\\"; break;
       case '\n': out += "\\n"; break;
       case '\r': out += "\\r"; break;
       case '\t': out += "\\t"; break;
-      default:
-        if (u < 0x20) {
-          fmt::format_to(std::back_inserter(out), "\\u{:04x}", u);
-        } else {
-          out += ch;
-        }
+      default: fmt::format_to(std::back_inserter(out), "\\u{:04x}", u);  // another control character
     }
   }
   out += '"';
@@ -440,6 +469,15 @@ JsonWriter& JsonWriter::end_array() {
 }
 
 JsonWriter& JsonWriter::key(std::string_view k) {
+  if (!pretty_ && !after_key_ && depth_ > 0) {
+    // The common case in one append: the comma (unless first), the key and the colon.
+    const std::uint64_t bit = std::uint64_t{1} << (depth_ - 1);
+    if (append_quoted_short(out_, k, (has_elements_ & bit) != 0 ? "," : "", ":")) {
+      has_elements_ |= bit;
+      after_key_ = true;
+      return *this;
+    }
+  }
   separate();
   append_json_string(out_, k);
   out_ += pretty_ ? ": " : ":";
@@ -475,13 +513,15 @@ JsonWriter& JsonWriter::value(std::nullptr_t) {
 
 JsonWriter& JsonWriter::signed_value(std::int64_t v) {
   separate();
-  fmt::format_to(std::back_inserter(out_), "{}", v);
+  const fmt::format_int text(v);
+  out_.append(text.data(), text.size());
   return *this;
 }
 
 JsonWriter& JsonWriter::unsigned_value(std::uint64_t v) {
   separate();
-  fmt::format_to(std::back_inserter(out_), "{}", v);
+  const fmt::format_int text(v);
+  out_.append(text.data(), text.size());
   return *this;
 }
 
@@ -658,7 +698,8 @@ void append_summary_csv(std::string& out, const Scenario& s, const Summary& sum)
     if (const auto* d = std::get_if<double>(&v)) {
       append_number(out, *d, "");
     } else if (const auto* n = std::get_if<long>(&v)) {
-      fmt::format_to(std::back_inserter(out), "{}", *n);
+      const fmt::format_int text(*n);
+      out.append(text.data(), text.size());
     } else if (const auto* t = std::get_if<std::string_view>(&v)) {
       append_csv_field(out, *t);
     }  // std::monostate: an empty field
