@@ -17,6 +17,7 @@
 #include "traj/io/batch.hpp"
 #include "traj/io/error.hpp"
 #include "traj/io/writers.hpp"
+#include "traj/ensemble.hpp"
 
 namespace traj::cli {
 
@@ -29,8 +30,18 @@ struct SummaryOptions {
   bool header_units = false;
 };
 
+// A thread's unit of work: documents read one after another, solved
+// together (traj/ensemble.hpp: in SIMD lanes where the scenarios allow).
+// JSON Lines gather up to kBatch lines that are already there (64: eight
+// passes of the lanes, and output small enough to stay off mmap)
+// (DocumentReader::more_ready), so a stream is never held back for more.
+constexpr std::size_t kBatch = 64;
+struct Batch {
+  std::vector<io::Document> docs;
+};
+
 struct Result {
-  std::string text;        // output lines for the document
+  std::string text;        // output lines for the documents
   std::size_t records = 0; // scenarios (and error records) in it
   std::size_t failed = 0;
   bool from_array = false;
@@ -54,10 +65,11 @@ int run(const SummaryOptions& o) {
   std::size_t next_file = 0;
   std::unique_ptr<io::DocumentReader> reader;
   bool set_only = files.empty();
-  auto produce = [&](io::Document& d) {
+  auto produce = [&](Batch& b) {
+    b.docs.resize(1);
     if (set_only) {
       set_only = false;
-      d = io::Document{"{}", "--set", "", 0, 0};
+      b.docs[0] = io::Document{"{}", "--set", "", 0, 0};
       return true;
     }
     for (;;) {
@@ -65,32 +77,64 @@ int run(const SummaryOptions& o) {
         if (next_file == files.size()) return false;
         reader = std::make_unique<io::DocumentReader>(files[next_file++]);
       }
-      if (reader->next(d)) return true;
+      if (reader->next(b.docs[0])) break;
       reader.reset();
     }
+    while (b.docs.size() < kBatch && reader->more_ready()) {
+      b.docs.emplace_back();
+      if (!reader->next(b.docs.back())) {
+        b.docs.pop_back();
+        break;
+      }
+    }
+    return true;
   };
   Warnings warnings;
-  auto work = [&](const io::Document& d, Result& r) {
+  auto work = [&](const Batch& b, Result& r) {
     thread_local std::vector<io::BatchEntry> entries;
+    thread_local std::vector<std::size_t> doc_of;  // each entry's document
+    thread_local std::vector<Problem> problems[2];  // by force_numeric
+    thread_local std::vector<Summary> sums[2];
+    thread_local std::vector<std::size_t> slot;  // each entry's place in its problems list
+    thread_local std::vector<int> numeric_of;    // and which list
     entries.clear();
+    doc_of.clear();
     r.text.clear();
     r.records = r.failed = 0;
     r.from_array = false;
     r.first_error.clear();
     r.units.clear();
-    io::parse_document_entries(d, overrides, entries);
-    for (io::BatchEntry& e : entries) {
-      ++r.records;
-      r.from_array = r.from_array || e.from_array;
+    for (std::size_t k = 0; k < b.docs.size(); ++k) {
+      io::parse_document_entries(b.docs[k], overrides, entries);
+      doc_of.resize(entries.size(), k);
+    }
+    r.text.reserve(entries.size() * 2048);  // a JSON summary is ~1.7 kB: no regrowth while the batch is written
+    for (auto& v : problems) v.clear();
+    slot.assign(entries.size(), 0);
+    numeric_of.assign(entries.size(), 0);
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      io::BatchEntry& e = entries[i];
       if (e.scenario && o.input.solver == SolverChoice::analytic && !closed_form_applies(e.scenario->problem)) {
         e.error = fmt::format("{}: --solver analytic: the closed form does not apply ({})", e.scenario->source,
                               closed_form_blocker(e.scenario->problem));
         e.scenario.reset();
       }
+      if (!e.scenario) continue;
+      const int numeric = o.input.options_for(*e.scenario, 0.0).force_numeric ? 1 : 0;
+      numeric_of[i] = numeric;
+      slot[i] = problems[numeric].size();
+      problems[numeric].push_back(e.scenario->problem);
+    }
+    for (int numeric = 0; numeric < 2; ++numeric) {
+      sums[numeric].resize(problems[numeric].size());
+      solve_many(problems[numeric], sums[numeric], SolveOptions{0.0, numeric == 1});
+    }
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      io::BatchEntry& e = entries[i];
+      ++r.records;
+      r.from_array = r.from_array || e.from_array;
       if (e.scenario) {
-        SolveOptions so = o.input.options_for(*e.scenario, 0.0);
-        so.interval = 0.0;  // no samples needed
-        const Summary sum = solve(e.scenario->problem, so, nullptr);
+        const Summary& sum = sums[numeric_of[i]][slot[i]];
         warnings.settings(*e.scenario);
         warnings.result(*e.scenario, sum);
         r.units.push_back(e.scenario->units);
@@ -105,7 +149,7 @@ int run(const SummaryOptions& o) {
         if (csv) {
           io::append_error_csv(r.text, e);
         } else {
-          io::append_error_json(r.text, d, e);
+          io::append_error_json(r.text, b.docs[doc_of[i]], e);
         }
       }
     }
@@ -151,7 +195,7 @@ int run(const SummaryOptions& o) {
     }
     emit(r);
   };
-  ordered_parallel<io::Document, Result>(resolve_jobs(o.jobs), produce, work, consume);
+  ordered_parallel<Batch, Result>(resolve_jobs(o.jobs), produce, work, consume);
   progress.finish();
   if (held) throw io::InputError(held->first_error);
   if (csv && !header_written) out.write(header());

@@ -63,6 +63,10 @@ constexpr Example kExamples[] = {
      "A range table of the .308 rifle: drop, windage, speed, energy and time every 100 yd."},
     {"table", "traj table scenarios/rifle_65cm_g7.json --every \"100 yd\" --columns x,drop_moa,windage_moa",
      "Only the columns of a scope's adjustments, in MOA."},
+    {"schema", "traj schema --pretty -o traj-scenario.schema.json",
+     "The JSON Schema of the scenario format, for an editor to check and complete scenario files."},
+    {"schema", "traj schema | python3 -c 'import json, sys; print(len(json.load(sys.stdin)[\"properties\"]))'",
+     "The number of top-level scenario keys the schema describes."},
     {"help", "traj help", "The subcommands, one line each."},
     {"help", "traj help sweep", "The options of traj sweep, as traj sweep --help prints them."},
 };

@@ -5,6 +5,9 @@
 #include <cstring>
 #include <filesystem>
 
+#include <poll.h>
+#include <sys/stat.h>
+
 #include <fmt/format.h>
 
 #include "scenario_detail.hpp"
@@ -33,6 +36,15 @@ DocumentReader::DocumentReader(const std::string& path) : path_(path) {
     owned_ = true;
     base_dir_ = std::filesystem::path(path).parent_path().string();
   }
+  struct stat st {};
+  regular_ = fstat(fileno(f_), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+bool DocumentReader::more_ready() const {
+  if (done_ || !jsonl_) return false;
+  if (regular_) return true;
+  pollfd p{fileno(f_), POLLIN, 0};
+  return poll(&p, 1, 0) > 0;
 }
 
 DocumentReader::~DocumentReader() {

@@ -37,6 +37,11 @@ class DocumentReader {
   // The next document; false at the end. Throws IoError on a read error.
   bool next(Document& d);
   bool json_lines() const { return jsonl_; }
+  // Whether next() can go on now without waiting for a writer: a regular
+  // file, or a pipe or terminal with input waiting (poll). A batch of
+  // JSON Lines gathers only such documents, so a stream is answered line by
+  // line as its lines come.
+  bool more_ready() const;
 
  private:
   bool read_line(std::string& line);
@@ -44,6 +49,7 @@ class DocumentReader {
   std::FILE* f_ = nullptr;
   bool owned_ = false, started_ = false, jsonl_ = false, done_ = false;
   bool newline_ = false;  // the last line read ended with a newline
+  bool regular_ = false;  // a regular file (never waits for a writer)
   std::size_t line_no_ = 0, count_ = 0;
   std::size_t bytes_ = 0;  // read so far (a single document is limited to io::kMaxFileBytes)
 };
