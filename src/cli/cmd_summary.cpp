@@ -195,7 +195,8 @@ int run(const SummaryOptions& o) {
     }
     emit(r);
   };
-  ordered_parallel<Batch, Result>(resolve_jobs(o.jobs), produce, work, consume);
+  // A chunk of one batch: the batch already groups the documents that are there.
+  ordered_parallel<Batch, Result>(resolve_jobs(o.jobs), produce, work, consume, 1);
   progress.finish();
   if (held) throw io::InputError(held->first_error);
   if (csv && !header_written) out.write(header());
