@@ -38,10 +38,26 @@ Spread SpreadAccumulator::result() {
   s.stddev = std::sqrt(moments_.variance());
   s.min = moments_.min();
   s.max = moments_.max();
-  std::sort(kept_.begin(), kept_.end());
-  s.p05 = percentile(kept_, 0.05);
-  s.p50 = percentile(kept_, 0.50);
-  s.p95 = percentile(kept_, 0.95);
+  // The order statistics percentile() reads, by selection (std::nth_element,
+  // O(n) each, in ascending order so each searches above the last) rather
+  // than a full sort: the same values.
+  const std::size_t n = kept_.size();
+  std::size_t start = 0;
+  const auto at = [&](double q) {
+    const double pos = q * static_cast<double>(n - 1);
+    const auto lo = static_cast<std::size_t>(std::floor(pos));
+    const double f = pos - static_cast<double>(lo);
+    std::nth_element(kept_.begin() + static_cast<std::ptrdiff_t>(start), kept_.begin() + static_cast<std::ptrdiff_t>(lo),
+                     kept_.end());
+    start = lo;
+    const double a = kept_[lo];
+    if (f == 0.0 || lo + 1 >= n) return a;
+    const double b = *std::min_element(kept_.begin() + static_cast<std::ptrdiff_t>(lo + 1), kept_.end());
+    return a + f * (b - a);
+  };
+  s.p05 = at(0.05);
+  s.p50 = at(0.50);
+  s.p95 = at(0.95);
   return s;
 }
 

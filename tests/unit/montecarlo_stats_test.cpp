@@ -59,6 +59,25 @@ TEST(StatsTest, SpreadOfKnownValues) {
   EXPECT_EQ(s.max, 5.0);
 }
 
+TEST(StatsTest, PercentilesBySelectionEqualTheSortedOnes) {
+  // result() selects the order statistics (nth_element) instead of sorting:
+  // the same values as percentile() on the sorted samples, bit for bit,
+  // for sizes around the interpolation points and with repeated values.
+  std::uint64_t state = 12345;
+  for (std::size_t n : {1u, 2u, 3u, 20u, 21u, 101u, 1000u, 4097u}) {
+    std::vector<double> v;
+    for (std::size_t i = 0; i < n; ++i) {
+      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+      v.push_back(static_cast<double>((state >> 33) % (n / 2 + 1)) * 0.37);  // repeats
+    }
+    const Spread s = spread_of(v);
+    std::sort(v.begin(), v.end());
+    EXPECT_EQ(s.p05, percentile(v, 0.05)) << n;
+    EXPECT_EQ(s.p50, percentile(v, 0.50)) << n;
+    EXPECT_EQ(s.p95, percentile(v, 0.95)) << n;
+  }
+}
+
 TEST(StatsTest, NoValuesIsUndefinedNotZero) {
   const Spread none = spread_of({});
   EXPECT_EQ(none.count, 0);
