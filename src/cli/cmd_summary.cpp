@@ -195,8 +195,10 @@ int run(const SummaryOptions& o) {
     }
     emit(r);
   };
-  // A chunk of one batch: the batch already groups the documents that are there.
-  ordered_parallel<Batch, Result>(resolve_jobs(o.jobs), produce, work, consume, 1);
+  // Chunks of two batches (a batch already groups the documents that are
+  // there): more than one, so that one scenario (`traj summary one.json`)
+  // starts no thread.
+  ordered_parallel<Batch, Result>(resolve_jobs(o.jobs), produce, work, consume, 2);
   progress.finish();
   if (held) throw io::InputError(held->first_error);
   if (csv && !header_written) out.write(header());
