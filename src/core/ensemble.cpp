@@ -25,8 +25,12 @@ using LaneStepper = Dop853T<LaneState>;
 
 // The one function built for several instruction sets, chosen when the
 // program loads (GCC's target_clones): the stepper's stages and the forces,
-// all inlined into it, in AVX-512, AVX2 or the baseline's SSE2.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+// all inlined into it, in AVX-512, AVX2 or the baseline's SSE2. A sanitizer
+// build has the baseline only: a third of the compile time, and its tests
+// then hold the baseline lanes to solve() as the Release tests hold the
+// machine's own.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+#define TRAJ_LANE_CLONES 1
 #define TRAJ_LANE_TARGETS __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define TRAJ_LANE_TARGETS
@@ -163,7 +167,7 @@ void solve_many(std::span<const Problem> problems, std::span<Summary> summaries,
 }
 
 std::string_view ensemble_isa() {
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#ifdef TRAJ_LANE_CLONES
   __builtin_cpu_init();
   if (__builtin_cpu_supports("avx512f")) return "avx512";
   if (__builtin_cpu_supports("avx2")) return "avx2";
