@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "column_list.hpp"
 #include "traj/io/columns.hpp"
 #include "traj/io/error.hpp"
 #include "traj/io/writers.hpp"
@@ -109,27 +110,14 @@ TableColumns range_table_columns(const Scenario& s, std::string_view list) {
   if (list.empty()) return all;
   std::string names;
   for (std::size_t i : all) names += fmt::format("{}{}", names.empty() ? "" : ",", column(i).name);
-  TableColumns out;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = std::min(list.find(',', start), list.size());
-    std::string_view name = list.substr(start, comma - start);
-    while (!name.empty() && name.front() == ' ') name.remove_prefix(1);
-    while (!name.empty() && name.back() == ' ') name.remove_suffix(1);
-    if (name.empty()) throw InputError(fmt::format("--columns: an empty column name; available: {}", names));
+  return detail::pick_columns<std::size_t>(list, names, [&](std::string_view name) {
     const auto it = std::find_if(all.begin(), all.end(), [&](std::size_t i) { return column(i).name == name; });
     if (it == all.end()) {
       const char* why = name == kSpinDrift.name ? "not in this table (it needs body.twist and drag)" : "unknown column";
       throw InputError(fmt::format("--columns: \"{}\": {}; available: {}", one_line(name), why, names));
     }
-    if (std::find(out.begin(), out.end(), *it) != out.end()) {
-      throw InputError(fmt::format("--columns: \"{}\" is listed twice", name));
-    }
-    out.push_back(*it);
-    if (comma == list.size()) break;
-    start = comma + 1;
-  }
-  return out;
+    return *it;
+  });
 }
 
 std::string range_table_csv_header(const Scenario& s, const TableColumns& c, const TableDistance& x_unit, bool units) {

@@ -1,5 +1,6 @@
 #include "traj/io/writers.hpp"
 
+#include "column_list.hpp"
 #include "traj/io/columns.hpp"
 #include "traj/io/error.hpp"
 
@@ -560,17 +561,10 @@ void Columns::pick(std::string_view list, bool scenario_column) {
   };
   std::string names;
   for (int i : available) names += fmt::format("{}{}", names.empty() ? "" : ",", name_of(i));
-  std::vector<int> out;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = std::min(list.find(',', start), list.size());
-    std::string_view name = list.substr(start, comma - start);
-    while (!name.empty() && name.front() == ' ') name.remove_prefix(1);
-    while (!name.empty() && name.back() == ' ') name.remove_suffix(1);
+  picked = detail::pick_columns<int>(list, names, [&](std::string_view name) {
     int index = name == "scenario" ? kScenario : name == "event" ? kEvent : -3;
     for (std::size_t i = 0; i < cols.size(); ++i)
       if (cols[i].name == name) index = static_cast<int>(i);
-    if (name.empty()) throw InputError(fmt::format("--columns: an empty column name; available: {}", names));
     if (std::find(available.begin(), available.end(), index) == available.end()) {
       std::string why = "unknown column";
       if (index >= 0 && !cols[static_cast<std::size_t>(index)].needs.empty()) {
@@ -580,14 +574,8 @@ void Columns::pick(std::string_view list, bool scenario_column) {
       }
       throw InputError(fmt::format("--columns: \"{}\": {}; available: {}", one_line(name), why, names));
     }
-    if (std::find(out.begin(), out.end(), index) != out.end()) {
-      throw InputError(fmt::format("--columns: \"{}\" is listed twice", name));
-    }
-    out.push_back(index);
-    if (comma == list.size()) break;
-    start = comma + 1;
-  }
-  picked = std::move(out);
+    return index;
+  });
 }
 
 std::string trajectory_csv_header(const Columns& c, bool scenario_column, std::optional<UnitSystem> units) {
