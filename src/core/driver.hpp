@@ -150,16 +150,15 @@ class DriveLoop {
       return seg_;
     };
     ++steps_;
-    StateVec x1c = x1;
     done_ = observer_.step(t_, t1, x_, x1, k_end, dense);
-    // An event inside the step that changed the system (a deployment) ends the step on it.
-    const bool cut = !done_ && observer_.cut(t1, x1c);
+    x_ = x1;  // the step's start is no longer needed (the dense output is built by now, if at all)
+    // An event inside the step that changed the system (a deployment) ends the step on it, at (t1, x_).
+    const bool cut = !done_ && observer_.cut(t1, x_);
     if constexpr (Stepper::kAdaptive) {
       const double h_next = pi_.next(hs, en, true);
       h_ = clipped_ ? std::max(h_, h_next) : h_next;
     }
     t_ = t1;
-    x_ = x1c;
     if (on_breakpoint_ || cut) {
       k1_ = sys_(t_, x_);  // the derivative jumps at a breakpoint: FSAL does not carry over
       ++evals_;
