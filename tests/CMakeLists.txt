@@ -100,6 +100,14 @@ else()
   message(STATUS "python3 not found: the tests reference.g7_point_mass and schema.validate are not registered")
 endif()
 
+# The golden test: every shipped scenario through summary, run and table, byte for byte
+# against tests/golden/expected/ (tests/golden/README.md: how a change records it anew).
+if(TRAJ_REFERENCE_PYTHON)
+  add_test(NAME golden COMMAND ${TRAJ_REFERENCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_golden.py
+                               $<TARGET_FILE:traj> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(golden PROPERTIES TIMEOUT 300)
+endif()
+
 # Hardening (docs/development.md "Hardening"): numerical extremes and output safety, each
 # case bounded in time so a hang fails instead of stalling CI.
 file(GLOB TRAJ_HARDENING_TESTS CONFIGURE_DEPENDS hardening/*.cpp)
