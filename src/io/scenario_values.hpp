@@ -15,6 +15,7 @@
 #include "traj/forces/drag.hpp"
 #include "traj/forces/recovery.hpp"
 #include "traj/io/motor.hpp"
+#include "traj/io/scenario_keys.hpp"
 #include "traj/io/scenario.hpp"
 #include "traj/io/units.hpp"
 #include "traj/vec.hpp"
@@ -216,23 +217,27 @@ ScenarioValues read_values(const json& j, const std::string& prefix, const Sourc
 Scenario derive(const ScenarioValues& v);
 
 // A numeric value that can be set directly on the values, by dotted path
-// ("launch.angle", "wind.layers.1.velocity.0"): its dimension and a setter
-// taking SI. Empty when the path is not a plain number in these values (a
-// string, a bool, an unknown key, or wind.N on a wind object): then the
-// caller sets it on the JSON document and re-reads, which gives the same
-// values or the same message as --set.
+// ("launch.angle", "wind.layers.1.velocity.0"): its dimension and where it
+// goes, found through the key table's rows (scenario_paths.cpp). Empty when
+// the path is not a plain number in these values (a string, a bool, an
+// unknown key, wind.N on a wind object, an array element the values lack):
+// then the caller sets it on the JSON document and re-reads, which gives the
+// same values or the same message as --set.
 struct ValueSetter {
   Dim dim = Dim::none;
-  void (*set)(ScenarioValues&, double si, std::size_t i, std::size_t j) = nullptr;
-  std::size_t i = 0, j = 0;  // array indices in the path, when it has them
-  void operator()(ScenarioValues& v, double si) const { set(v, si, i, j); }
+  const ScenarioKey* key = nullptr;     // the number's row
+  const ScenarioKey* parent = nullptr;  // the object holding it, marked present as --set would create it
+  std::size_t index = 0;                // the element of the array the key's object is in
+  int component = -1;                   // of a vector [x, y, z], else -1
+  void operator()(ScenarioValues& v, double si) const;  // si: the value in SI
 };
 std::optional<ValueSetter> value_setter(const ScenarioValues& v, std::string_view path);
 // The dimension of the number at `path` whatever form the scenario gives it
 // in (value_setter's paths, and the vector components --set may create), or
 // std::nullopt for a path that holds no number of a known dimension.
 std::optional<Dim> path_dimension(std::string_view path);
-// The scalar paths value_setter knows ("gravity", "launch.angle", ...), for tests.
-std::vector<std::string_view> scalar_value_paths();
+// The scalar paths outside arrays ("gravity", "launch.angle", ...), which
+// value_setter knows on any values, for tests.
+std::vector<std::string> scalar_value_paths();
 
 }  // namespace traj::io::detail

@@ -1,10 +1,11 @@
 #pragma once
 // The scenario format as data: every object a scenario may hold, its keys,
-// what each key takes (JSON type, dimension, allowed words), its default and
-// a one-line description. The parser's unknown-key check reads its key lists
-// from here (scenario_read.cpp), the --set/--vary scalar paths are checked
-// against it (scenario_paths.cpp), and `traj schema` and the shell
-// completions are generated from it, so the four cannot drift apart.
+// what each key takes (JSON type, dimension, allowed words), where its value
+// lives in the typed values, its default and a one-line description. One
+// row per key drives the parser (scenario_read.cpp reads every key through
+// its row), the --set/--vary setters (scenario_paths.cpp), derive()'s
+// defaults, `traj schema` and the shell completions, so they cannot drift
+// apart: a new key is one row here, plus its use in derive().
 #include <cstddef>
 #include <span>
 #include <string>
@@ -14,6 +15,14 @@
 #include "traj/io/units.hpp"
 
 namespace traj::io {
+
+struct SourceInfo;
+
+namespace detail {
+struct ScenarioValues;
+struct Slot;  // a typed field of the values (scenario_access.hpp)
+class Reader;
+}  // namespace detail
 
 // The objects of the format; scenario_object(id) describes each.
 enum class ScenarioObjectId {
@@ -53,6 +62,31 @@ enum class KeyKind {
   word_or_object,    // one of `words`, or the object `object` (recovery[i].deploy)
 };
 
+// A key's default as a typed value: what derive() takes when the key is left
+// out. Defaults that follow from other values ("0 (90 for a rocket)", "from
+// the problem") have none here; `fallback` says them in words.
+struct KeyDefault {
+  enum class Kind { none, number, by_units, word, flag };
+  Kind kind = Kind::none;
+  double si = 0.0;         // number (SI); by_units: in an SI scenario (SI)
+  double english = 0.0;    // by_units: in an English scenario, in English units
+  std::string_view word{};  // word
+  bool flag = false;       // flag
+};
+constexpr KeyDefault default_number(double si) { return {KeyDefault::Kind::number, si}; }
+constexpr KeyDefault default_by_units(double si, double english) { return {KeyDefault::Kind::by_units, si, english}; }
+constexpr KeyDefault default_word(std::string_view w) { return {KeyDefault::Kind::word, 0.0, 0.0, w}; }
+constexpr KeyDefault default_flag(bool f) { return {KeyDefault::Kind::flag, 0.0, 0.0, {}, f}; }
+
+struct ScenarioKey;
+// Where a key's value lives in the typed values; `index` is the element of
+// the array the key's object belongs to (wind.layers[index]), else 0.
+using KeyAccess = detail::Slot (*)(detail::ScenarioValues& v, std::size_t index);
+// A hand-written reader for a form the kind alone does not settle (a twist
+// "1:10 in", a file to load, "wind": [x, y, z]); called when the key is given.
+using KeyRead = void (*)(const detail::Reader& r, const ScenarioKey& k, detail::ScenarioValues& v, std::size_t index,
+                         const SourceInfo& src);
+
 struct ScenarioKey {
   std::string_view name;
   KeyKind kind;
@@ -61,6 +95,9 @@ struct ScenarioKey {
   ScenarioObjectId object = ScenarioObjectId::count_;  // of object, object_array, ..._or_object
   std::string_view fallback;                  // the default, as text; empty: none (or "required")
   std::string_view description;
+  KeyAccess at = nullptr;                     // the value's field (an object's: its "present" flag)
+  KeyDefault init{};                          // the default, typed (see fallback)
+  KeyRead read = nullptr;                     // else read by kind, through `at`
   // Words accepted in any letter case (drag.model: "g7" is "G7").
   bool any_case = false;
 };
