@@ -13,7 +13,7 @@
 #include <fmt/format.h>
 
 #include "scenario_derive.hpp"
-#include "scenario_values.hpp"
+#include "scenario_table.hpp"
 #include "traj/aim.hpp"
 #include "traj/io/error.hpp"
 #include "traj/io/parameters.hpp"
@@ -50,6 +50,7 @@ double Checker::required(std::string_view path, const OptD& v) const {
 namespace {
 
 void derive_body(const Checker& c, const BodyValues& b, Problem& p, bool needs_mass) {
+  p.body.mass = default_si(key("body.mass"), c.units);
   if (!b.present) {
     if (needs_mass) c.fail("body", "required when drag or spin is on (mass or weight, and a size)");
     return;
@@ -87,9 +88,9 @@ void derive_body(const Checker& c, const BodyValues& b, Problem& p, bool needs_m
 
 // The line of sight: its height above the bore and its angle above the horizontal.
 void derive_sight(const Checker& c, const LaunchValues& l, Problem& p) {
-  p.sight.height = l.sight_height.value_or(0.0);
+  p.sight.height = or_default(l.sight_height, key("launch.sight_height"));
   c.non_negative("launch.sight_height", p.sight.height, Dim::length);
-  p.sight.look_angle = l.look_angle.value_or(0.0);
+  p.sight.look_angle = or_default(l.look_angle, key("launch.look_angle"));
   if (!(std::fabs(p.sight.look_angle) < kPi / 2)) {
     c.fail("launch.look_angle",
            fmt::format("must be between -90 and 90 deg (exclusive), got {:g} deg", p.sight.look_angle * 180.0 / kPi));
@@ -103,9 +104,9 @@ void derive_launch(const Checker& c, const LaunchValues& l, Problem& p, bool roc
     p.launch.direction = Vec3::UnitY();
     return;
   }
-  const double height = l.height.value_or(0.0);
+  const double height = or_default(l.height, key("launch.height"));
   c.non_negative("launch.height", height, Dim::length);
-  p.launch.position = Vec3(l.x.value_or(0.0), height, l.z.value_or(0.0));
+  p.launch.position = Vec3(or_default(l.x, key("launch.x")), height, or_default(l.z, key("launch.z")));
   derive_sight(c, l, p);
   if (l.velocity) {
     if (l.zero) c.fail("launch.zero", "give velocity, or speed with zero, not both");
@@ -128,11 +129,12 @@ void derive_launch(const Checker& c, const LaunchValues& l, Problem& p, bool roc
     if (!(speed > 0.0)) c.fail("launch.zero", fmt::format("needs a launch speed > 0, got {}", c.show(speed, Dim::speed)));
   }
   // With a zero, the line of sight until derive() solves the elevation.
-  const double angle = l.zero ? p.sight.look_angle : l.angle.value_or(rocket ? kPi / 2 : 0.0);
+  const double angle =
+      l.zero ? p.sight.look_angle : (l.angle ? *l.angle : rocket ? kPi / 2 : default_si(key("launch.angle"), c.units));
   if (!(std::fabs(angle) <= kPi / 2 + 1e-15)) {
     c.fail("launch.angle", fmt::format("must be between -90 and 90 deg, got {:g} deg", angle * 180.0 / kPi));
   }
-  const double azimuth = l.azimuth.value_or(0.0);
+  const double azimuth = or_default(l.azimuth, key("launch.azimuth"));
   // Exact values at the common angles so vy = 0 really is 0 for a horizontal launch.
   const double ca = std::cos(angle), sa = angle == 0.0 ? 0.0 : std::sin(angle);
   const double cz = std::cos(azimuth), sz = azimuth == 0.0 ? 0.0 : std::sin(azimuth);
@@ -198,8 +200,8 @@ DragDef derive_drag(const Checker& c, const DragValues& d) {
     if (d.linear) c.fail("drag.cd_scale", "scales a C_D, and drag.linear has none (vary drag.linear itself)");
     c.positive("drag.cd_scale", *d.cd_scale, Dim::none);
     if (!std::isfinite(*d.cd_scale)) c.fail("drag.cd_scale", "must be finite");
-    def.cd_scale = *d.cd_scale;
   }
+  def.cd_scale = or_default(d.cd_scale, key("drag.cd_scale"));
   return def;
 }
 
@@ -225,9 +227,10 @@ void finish_standard_drag(const Checker& c, const BodyValues& b, Problem& p) {
 void derive_atmosphere(const Checker& c, const AtmosphereValues& v, Problem& p, UnitSystem units) {
   AtmosphereDef& a = p.atmosphere;
   // The book's densities: 1.225 kg/m^3, and 0.00237 slug/ft^3 in English units.
-  a.constant.density = units == UnitSystem::english ? to_si(0.00237, Dim::density, units) : 1.225;
+  a.constant.density = default_si(key("atmosphere.density"), units);
+  a.constant.viscosity = default_si(key("atmosphere.viscosity"), units);
   if (!v.present) return;
-  const std::string model = v.model.value_or("constant");
+  const std::string model = or_default(v.model, key("atmosphere.model"));
   if (model == "isa") {
     a.model = AtmosphereModel::isa;
     constexpr std::string_view gives = "not used with model \"isa\" (it gives density and viscosity)";
@@ -240,14 +243,14 @@ void derive_atmosphere(const Checker& c, const AtmosphereValues& v, Problem& p, 
     }
     if (v.pressure) c.fail("atmosphere.pressure", "not used with model \"isa\" (it gives the pressure)");
     if (v.humidity) c.fail("atmosphere.humidity", "only used with model \"constant\" (the standard atmosphere is dry air)");
-    a.site_altitude = v.site_altitude.value_or(0.0);
+    a.site_altitude = or_default(v.site_altitude, key("atmosphere.site_altitude"));
     // The standard's range is -5 km to 86 km; below it the layers are meaningless (and at -6356 km singular).
     if (!(a.site_altitude >= -5000.0 && a.site_altitude <= 86000.0)) {
       c.fail("atmosphere.site_altitude", fmt::format("must be between {} and {} (the 1976 standard's range), got {}",
                                                      c.show(-5000.0, Dim::length), c.show(86000.0, Dim::length),
                                                      c.show(a.site_altitude, Dim::length)));
     }
-    a.temperature_offset = v.temperature_offset.value_or(0.0);
+    a.temperature_offset = or_default(v.temperature_offset, key("atmosphere.temperature_offset"));
     // The coldest ISA air (186.9 K, above 84.852 km) must stay above absolute zero.
     const double coldest = isa1976(1e6).temperature;
     if (!(a.temperature_offset > -coldest)) {
@@ -261,12 +264,12 @@ void derive_atmosphere(const Checker& c, const AtmosphereValues& v, Problem& p, 
   if (v.site_altitude) c.fail("atmosphere.site_altitude", "only used with model \"isa\"");
   if (v.temperature_offset) c.fail("atmosphere.temperature_offset", "only used with model \"isa\"");
   // Temperature (speed of sound), pressure and humidity: moist air (traj/atmosphere.hpp).
-  const double T = v.temperature.value_or(288.15);
+  const double T = or_default(v.temperature, key("atmosphere.temperature"));
   if (!(T > 0.0)) {
     c.fail("atmosphere.temperature",
            fmt::format("must be above absolute zero ({}), got {}", c.show(0.0, Dim::temperature), c.show(T, Dim::temperature)));
   }
-  const double phi = v.humidity.value_or(0.0);
+  const double phi = or_default(v.humidity, key("atmosphere.humidity"));
   if (!(phi >= 0.0 && phi <= 1.0)) {
     c.fail("atmosphere.humidity", fmt::format("must be between 0 and 1 (or \"0 %\" to \"100 %\"), got {:g}", phi));
   }
@@ -274,7 +277,7 @@ void derive_atmosphere(const Checker& c, const AtmosphereValues& v, Problem& p, 
   if (v.density && v.pressure) {
     c.fail("atmosphere.pressure", "give density, or pressure (with temperature and humidity), not both");
   }
-  const double pressure = v.pressure.value_or(101325.0);
+  const double pressure = or_default(v.pressure, key("atmosphere.pressure"));
   if (!(phi * saturation_vapour_pressure(T) < pressure)) {
     c.fail("atmosphere.humidity", fmt::format("the water vapour pressure at {} ({}) would exceed the pressure {}",
                                               c.show(T, Dim::temperature),
@@ -379,7 +382,7 @@ void derive_earth(const Checker& c, const EarthValues& e, Problem& p) {
   }
   d.latitude = std::clamp(d.latitude, -kPi / 2, kPi / 2);
   d.azimuth = c.required("earth.azimuth", e.azimuth);
-  d.rotation = e.rotation.value_or(kEarthRotationRate);
+  d.rotation = or_default(e.rotation, key("earth.rotation"));
   c.non_negative("earth.rotation", d.rotation, Dim::angular_rate);
   p.earth = d;
 }
@@ -397,35 +400,32 @@ void derive_twist(const Checker& c, const BodyValues& b, Problem& p) {
   if (!b.length) c.fail("body.length", why);
   TwistDef t;
   t.length = *b.twist;
-  const std::string dir = b.twist_direction.value_or("right");
+  const std::string dir = or_default(b.twist_direction, key("body.twist_direction"));
   if (dir == "left") t.right_hand = false;
   else if (dir != "right") c.fail("body.twist_direction", fmt::format("expected \"right\" or \"left\", got \"{}\"", dir));
   p.twist = t;
 }
 
 void derive_solver(const Checker& c, const SolverValues& v, Problem& p, bool& force_numeric) {
-  if (!v.present) return;
   SolverDef& s = p.solver;
-  if (v.method) {
-    const std::string& m = *v.method;
-    if (m == "dopri5") s.method = Method::dopri5;
-    else if (m == "dop853") s.method = Method::dop853;
-    else if (m == "rk4") s.method = Method::rk4;
-    else if (m == "euler") s.method = Method::euler;
-    else c.fail("solver.method", fmt::format("expected \"dopri5\", \"dop853\", \"rk4\" or \"euler\", got \"{}\"", m));
-    if (s.method != SolverDef{}.method) force_numeric = true;  // another method than the default: no closed form
-  }
-  s.rtol = v.rtol.value_or(s.rtol);
+  const std::string m = or_default(v.method, key("solver.method"));
+  if (m == "dopri5") s.method = Method::dopri5;
+  else if (m == "dop853") s.method = Method::dop853;
+  else if (m == "rk4") s.method = Method::rk4;
+  else if (m == "euler") s.method = Method::euler;
+  else c.fail("solver.method", fmt::format("expected \"dopri5\", \"dop853\", \"rk4\" or \"euler\", got \"{}\"", m));
+  if (m != key("solver.method").init.word) force_numeric = true;  // another method than the default: no closed form
+  s.rtol = or_default(v.rtol, key("solver.rtol"));
   c.positive("solver.rtol", s.rtol, Dim::none);
-  s.atol = v.atol.value_or(s.atol);
+  s.atol = or_default(v.atol, key("solver.atol"));
   c.positive("solver.atol", s.atol, Dim::none);
-  s.dt = v.dt.value_or(s.dt);
+  s.dt = or_default(v.dt, key("solver.dt"));
   c.positive("solver.dt", s.dt, Dim::time);
   s.max_time = v.max_time.value_or(s.max_time);
   c.positive("solver.max_time", s.max_time, Dim::time);
-  s.min_step = v.min_step.value_or(s.min_step);
+  s.min_step = or_default(v.min_step, key("solver.min_step"));
   c.positive("solver.min_step", s.min_step, Dim::time);
-  s.initial_step = v.initial_step.value_or(s.initial_step);
+  s.initial_step = or_default(v.initial_step, key("solver.initial_step"));
   c.non_negative("solver.initial_step", s.initial_step, Dim::time);
   s.max_steps = v.max_steps.value_or(s.max_steps);
   if (s.max_steps <= 0) c.fail("solver.max_steps", fmt::format("must be > 0, got {}", s.max_steps));
@@ -516,7 +516,7 @@ Scenario derive(const ScenarioValues& v) {
   s.index = v.index;
   s.name = v.name.value_or(fmt::format("scenario{}", v.index + 1));
   Problem& p = s.problem;
-  p.gravity = v.gravity.value_or(v.units == UnitSystem::english ? to_si(32.2, Dim::acceleration, v.units) : 9.8);
+  p.gravity = or_default(v.gravity, key("gravity"), v.units);
   c.positive("gravity", p.gravity, Dim::acceleration);
   if (v.drag.present) p.drag = derive_drag(c, v.drag);
   const bool rocket_gives_mass = v.rocket.present && v.rocket.initial_mass.has_value();
@@ -530,7 +530,7 @@ Scenario derive(const ScenarioValues& v) {
   derive_spin(c, v.spin, p);
   derive_launch(c, v.launch, p, v.rocket.present);
   if (v.target_present) {
-    p.target.height = v.target_height.value_or(0.0);
+    p.target.height = or_default(v.target_height, key("target.height"));
     c.non_negative("target.height", p.target.height, Dim::length);
   }
   derive_rocket(c, v, p);

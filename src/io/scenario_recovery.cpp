@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "scenario_derive.hpp"
+#include "scenario_table.hpp"
 
 namespace traj::io::detail {
 
@@ -74,7 +75,7 @@ void derive_recovery(const Checker& c, const ScenarioValues& v, Scenario& s) {
     if (!std::isfinite(d.cd_area)) c.fail(at("cd"), "cd * area is not finite");
     if (!r.kind) c.fail(at("deploy"), "required: \"apogee\", \"ejection\", {\"altitude\": ...} or {\"time\": ...}");
     d.kind = *r.kind;
-    d.delay = r.delay.value_or(0.0);
+    d.delay = or_default(r.delay, key("recovery.N.deploy.delay"));
     c.non_negative(at("deploy.delay"), d.delay, Dim::time);
     switch (d.kind) {
       case DeployKind::apogee: break;
@@ -92,9 +93,9 @@ void derive_recovery(const Checker& c, const ScenarioValues& v, Scenario& s) {
         c.non_negative(at("deploy.time"), d.time, Dim::time);
         break;
     }
-    d.inflation_time = r.inflation_time.value_or(0.0);
+    d.inflation_time = or_default(r.inflation_time, key("recovery.N.inflation_time"));
     c.non_negative(at("inflation_time"), d.inflation_time, Dim::time);
-    d.replaces_body_drag = r.replaces_body_drag.value_or(false);
+    d.replaces_body_drag = or_default(r.replaces_body_drag, key("recovery.N.replaces_body_drag"));
     if (d.replaces_body_drag && !p.drag) c.fail(at("replaces_body_drag"), "true needs the body's drag (a drag object)");
     p.recovery.push_back(std::move(d));
   }

@@ -9,12 +9,12 @@
 #include <fmt/format.h>
 
 #include "scenario_derive.hpp"
+#include "scenario_table.hpp"
 
 namespace traj::io::detail {
 
 namespace {
 
-constexpr double kDefaultRailLength = 1.0;  // m, a launch rod (OpenRocket's default)
 
 bool body_has_mass(const ScenarioValues& v) { return v.body.mass.has_value() || v.body.weight.has_value(); }
 
@@ -182,9 +182,9 @@ void derive_stages(const Checker& c, const ScenarioValues& v, Problem& p, Rocket
     const StageValues& sv = *at.values;
     StageDef st;
     const double loaded = derive_motor(c, at, burns[i], st);
-    const double dry = sv.dry_mass.value_or(0.0);
+    const double dry = or_default(sv.dry_mass, key("rocket.stages.N.dry_mass"));
     c.non_negative(at.key("dry_mass"), dry, Dim::mass);
-    st.ignition_delay = sv.ignition_delay.value_or(0.0);
+    st.ignition_delay = or_default(sv.ignition_delay, key("rocket.stages.N.ignition_delay"));
     c.non_negative(at.key("ignition_delay"), st.ignition_delay, Dim::time);
     if (i == 0 && st.ignition_delay > 0.0) {
       c.fail(at.key("ignition_delay"), "not for the first stage: it ignites at launch (the delay counts from the "
@@ -246,20 +246,20 @@ void derive_rocket(const Checker& c, const ScenarioValues& v, Problem& p) {
   RocketDef def;
   derive_stages(c, v, p, def);
   scale_thrust(c, v.rocket.thrust_scale, def);
-  def.rail_length = v.rocket.rail_length.value_or(kDefaultRailLength);
+  def.rail_length = or_default(v.rocket.rail_length, key("rocket.rail_length"));
   c.non_negative("rocket.rail_length", def.rail_length, Dim::length);
   if (def.rail_length == 0.0 && std::fabs(p.launch.direction.y()) < 1.0) {
     c.fail("rocket.rail_length",
            fmt::format("0 (no launch guide) needs a vertical launch, got angle {:.6g} deg: off the vertical, gravity "
                        "tips an unguided rocket over before it has speed; give a rail length > 0 (default {})",
                        std::asin(std::clamp(p.launch.direction.y(), -1.0, 1.0)) * 180.0 / 3.14159265358979323846,
-                       c.show(kDefaultRailLength, Dim::length)));
+                       c.show(default_si(key("rocket.rail_length"), c.units), Dim::length)));
   }
-  def.wait_for_liftoff = v.rocket.wait_for_liftoff.value_or(true);
+  def.wait_for_liftoff = or_default(v.rocket.wait_for_liftoff, key("rocket.wait_for_liftoff"));
   if (p.launch.position.y() <= p.target.height && !(p.launch.direction.y() > 0.0)) {
     c.fail("launch.angle", "a rocket launched from the impact plane must point upwards (angle > 0)");
   }
-  def.track_spent_stages = v.rocket.track_spent_stages.value_or(false);
+  def.track_spent_stages = or_default(v.rocket.track_spent_stages, key("rocket.track_spent_stages"));
   if (def.track_spent_stages) {
     for (std::size_t i = 0; i + 1 < def.stages.size(); ++i) {
       if (!(def.stages[i].dropped_mass > 0.0)) {

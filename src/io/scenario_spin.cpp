@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "scenario_derive.hpp"
+#include "scenario_table.hpp"
 
 namespace traj::io::detail {
 
@@ -62,7 +63,7 @@ void derive_spin(const Checker& c, const SpinValues& s, Problem& p) {
     c.fail("spin.use_model_cd",
            fmt::format("only used with a model that has a C_D fit (nathan, ferguson), not \"{}\"", name));
   }
-  def.use_model_cd = s.use_model_cd.value_or(true);
+  def.use_model_cd = or_default(s.use_model_cd, key("spin.use_model_cd"));
   if (lift_model_has_cd(def.model) && def.use_model_cd && p.drag && !std::holds_alternative<QuadraticDrag>(p.drag->model)) {
     c.fail("spin.model", fmt::format("\"{}\" sets C_D, which needs quadratic drag (drag.cd or drag.cd_table), not "
                                      "{}; or set spin.use_model_cd to false",
