@@ -1,10 +1,9 @@
 // traj terminal: terminal velocity of a body in free fall, from the command line.
 //   traj terminal --units english --weight 0.32 --area 0.045 --cd 0.5
 #include <cmath>
-#include <iterator>
 #include <memory>
-#include <numbers>
-#include <optional>
+#include <string_view>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -13,6 +12,8 @@
 #include "output.hpp"
 #include "usage.hpp"
 #include "traj/io/error.hpp"
+#include "traj/io/scenario.hpp"
+#include "traj/io/scenario_keys.hpp"
 #include "traj/io/units.hpp"
 #include "traj/io/writers.hpp"
 #include "traj/terminal.hpp"
@@ -26,54 +27,70 @@ struct TerminalOptions {
   std::string format = "json";
 };
 
-std::optional<double> quantity(const std::string& text, io::Dim d, io::UnitSystem u, const char* flag) {
-  if (text.empty()) return std::nullopt;
-  return io::parse_quantity(text, d, u, flag);
+// Each option is the --set of one scenario key: the question is a scenario
+// (a body let go at rest) and derive() supplies its defaults and checks, as
+// for any scenario file; a message names the option instead of the key.
+struct Flag {
+  const char* option;
+  const char* key;
+  std::string TerminalOptions::*text;
+};
+constexpr Flag kFlags[] = {
+    {"--gravity", "gravity", &TerminalOptions::gravity},
+    {"--mass", "body.mass", &TerminalOptions::mass},
+    {"--weight", "body.weight", &TerminalOptions::weight},
+    {"--diameter", "body.diameter", &TerminalOptions::diameter},
+    {"--area", "body.area", &TerminalOptions::area},
+    {"--cd", "drag.cd", &TerminalOptions::cd},
+    {"--linear", "drag.linear", &TerminalOptions::linear},
+    {"--density", "atmosphere.density", &TerminalOptions::density},
+    {"--viscosity", "atmosphere.viscosity", &TerminalOptions::viscosity},
+};
+constexpr std::string_view kSource = "terminal";
+
+// "terminal: body.mass: must be > 0, got -1 kg" as "--mass: must be > 0, got -1 kg".
+std::string option_message(std::string_view what) {
+  if (what.starts_with(kSource) && what.substr(kSource.size()).starts_with(": ")) what.remove_prefix(kSource.size() + 2);
+  for (const Flag& f : kFlags) {
+    const std::string_view key = f.key;
+    if (what.starts_with(key) && what.substr(key.size()).starts_with(": ")) {
+      return fmt::format("{}{}", f.option, what.substr(key.size()));
+    }
+  }
+  return std::string(what);
 }
 
-double positive(std::optional<double> v, const char* flag, const std::string& raw) {
-  if (!(*v > 0.0)) throw io::InputError(fmt::format("{}: must be > 0, got {}", flag, raw));
-  return *v;
+// An option's help with its key's default, as the schema words it.
+std::string with_default(std::string_view what, std::string_view key) {
+  return fmt::format("{} (default {})", what, io::find_scenario_key(key)->fallback);
+}
+
+Problem terminal_problem(const TerminalOptions& o) {
+  // What the options say together; derive() checks each value.
+  if (o.mass.empty() == o.weight.empty()) throw io::InputError("give exactly one of --mass, --weight");
+  if (o.cd.empty() == o.linear.empty()) throw io::InputError("give exactly one of --cd, --linear");
+  if (!o.cd.empty() && o.area.empty() && o.diameter.empty()) throw io::InputError("--cd needs --area or --diameter");
+  std::vector<io::Override> set{{"units", o.units}, {"launch.speed", "0"}};
+  for (const Flag& f : kFlags)
+    if (!(o.*f.text).empty()) set.push_back({f.key, o.*f.text});
+  try {
+    return io::parse_scenarios("{}", io::SourceInfo{std::string(kSource), ""}, set).at(0).problem;
+  } catch (const io::InputError& e) {
+    throw io::InputError(option_message(e.what()));
+  }
 }
 
 int run(const TerminalOptions& o) {
   using io::Dim;
   const io::UnitSystem u = o.units == "english" ? io::UnitSystem::english : io::UnitSystem::si;
+  const Problem p = terminal_problem(o);
   TerminalInput in;
-  in.gravity = quantity(o.gravity, Dim::acceleration, u, "--gravity")
-                   .value_or(u == io::UnitSystem::english ? io::to_si(32.2, Dim::acceleration, u) : 9.8);
-  positive(in.gravity, "--gravity", o.gravity);
-  if (o.mass.empty() == o.weight.empty()) throw io::InputError("give exactly one of --mass, --weight");
-  if (!o.mass.empty()) {
-    in.mass = positive(quantity(o.mass, Dim::mass, u, "--mass"), "--mass", o.mass);
-  } else {
-    in.mass = positive(quantity(o.weight, Dim::force, u, "--weight"), "--weight", o.weight) / in.gravity;
-  }
-  if (!o.diameter.empty()) {
-    in.diameter = positive(quantity(o.diameter, Dim::length, u, "--diameter"), "--diameter", o.diameter);
-    in.area = std::numbers::pi * in.diameter * in.diameter / 4.0;
-  }
-  if (!o.area.empty()) {
-    in.area = positive(quantity(o.area, Dim::area, u, "--area"), "--area", o.area);
-    if (in.diameter == 0.0) in.diameter = std::sqrt(4.0 * in.area / std::numbers::pi);
-  }
-  if (o.cd.empty() == o.linear.empty()) throw io::InputError("give exactly one of --cd, --linear");
-  if (!o.linear.empty()) {
-    in.drag.model = LinearDrag{positive(quantity(o.linear, Dim::mass_rate, u, "--linear"), "--linear", o.linear)};
-  } else {
-    if (in.area == 0.0) throw io::InputError("--cd needs --area or --diameter");
-    if (o.cd == "smooth_sphere") {
-      in.drag.model = QuadraticDrag{SmoothSphereCd{}};
-    } else {
-      in.drag.model = QuadraticDrag{ConstantCd{positive(quantity(o.cd, Dim::none, u, "--cd"), "--cd", o.cd)}};
-    }
-  }
-  in.air.density = quantity(o.density, Dim::density, u, "--density")
-                       .value_or(u == io::UnitSystem::english ? io::to_si(0.00237, Dim::density, u) : 1.225);
-  positive(in.air.density, "--density", o.density);
-  if (!o.viscosity.empty()) {
-    in.air.viscosity = positive(quantity(o.viscosity, Dim::dynamic_viscosity, u, "--viscosity"), "--viscosity", o.viscosity);
-  }
+  in.mass = p.body.mass;
+  in.gravity = p.gravity;
+  in.area = p.body.area;
+  in.diameter = p.body.diameter;
+  in.drag = *p.drag;
+  in.air = p.atmosphere.at(p.launch.position.y());
   const double vt = terminal_velocity(in);
   if (!std::isfinite(vt)) throw io::InputError("terminal velocity out of range for these inputs");
   const double sys = io::from_si(vt, Dim::speed, u);
@@ -108,9 +125,9 @@ Action setup_terminal(CLI::App& app) {
   sub->add_option("--area", opt->area, "Reference area (m^2 | ft^2), instead of --diameter")->excludes(diameter);
   sub->add_option("--cd", opt->cd, "Drag coefficient, or smooth_sphere for Cd(Re)");
   sub->add_option("--linear", opt->linear, "Linear drag coefficient k (kg/s | slug/s) instead of --cd");
-  sub->add_option("--density", opt->density, "Air density (default 1.225 kg/m^3 | 0.00237 slug/ft^3)");
-  sub->add_option("--viscosity", opt->viscosity, "Dynamic viscosity for Re (default 1.7894e-5 Pa*s)");
-  sub->add_option("--gravity", opt->gravity, "Gravity (default 9.8 m/s^2 | 32.2 ft/s^2)");
+  sub->add_option("--density", opt->density, with_default("Air density", "atmosphere.density"));
+  sub->add_option("--viscosity", opt->viscosity, with_default("Dynamic viscosity for Re", "atmosphere.viscosity"));
+  sub->add_option("--gravity", opt->gravity, with_default("Gravity", "gravity"));
   sub->add_option("--format", opt->format, "json or csv")->check(one_of({"json", "csv"}));
   add_precision_option(*sub);
   add_pretty_option(*sub);
