@@ -26,12 +26,6 @@ traj::io::Scenario golf_scenario() {
   return *entries.front().scenario;
 }
 
-traj::SolveOptions options(const traj::io::Scenario& s) {
-  traj::SolveOptions o;
-  o.force_numeric = s.force_numeric;
-  return o;
-}
-
 void BM_SummaryParse(benchmark::State& state) {
   const traj::io::Document d = golf_document();
   std::vector<traj::io::BatchEntry> entries;
@@ -45,7 +39,7 @@ BENCHMARK(BM_SummaryParse);
 
 void BM_SummarySolve(benchmark::State& state) {
   const traj::io::Scenario s = golf_scenario();
-  const traj::SolveOptions o = options(s);
+  const traj::SolveOptions o;  // the solver is the problem's (solver.numeric)
   for (auto _ : state) {
     const traj::Summary sum = traj::solve(s.problem, o, nullptr);
     benchmark::DoNotOptimize(sum);
@@ -55,7 +49,7 @@ BENCHMARK(BM_SummarySolve);
 
 void BM_SummaryWrite(benchmark::State& state) {
   const traj::io::Scenario s = golf_scenario();
-  const traj::Summary sum = traj::solve(s.problem, options(s), nullptr);
+  const traj::Summary sum = traj::solve(s.problem, traj::SolveOptions{}, nullptr);
   std::string out;
   for (auto _ : state) {
     out.clear();
@@ -75,7 +69,7 @@ void BM_SummaryLine(benchmark::State& state) {
     out.clear();
     traj::io::parse_document_entries(d, {}, entries);
     const traj::io::Scenario& s = *entries.front().scenario;
-    const traj::Summary sum = traj::solve(s.problem, options(s), nullptr);
+    const traj::Summary sum = traj::solve(s.problem, traj::SolveOptions{}, nullptr);
     traj::io::append_summary_json(out, s, sum);
     benchmark::DoNotOptimize(out.data());
   }

@@ -57,7 +57,6 @@ void run_one(traj::io::Scenario s, std::string_view text) {
 
   traj::SolveOptions opt;
   opt.interval = interval;
-  opt.force_numeric = s.force_numeric;
   const traj::io::Columns cols = traj::io::Columns::of(s);
   std::string csv = traj::io::trajectory_csv_header(cols, false);
   std::vector<traj::Sample> rows;

@@ -29,7 +29,6 @@ struct AimOptions {
   double max_angle = 1.5707963267948966;   // rad (90 deg): short high arcs need near-vertical shots
   int scan_points = 181;          // elevations in the bracketing scan (1 deg apart)
   double max_speed = 1e4;         // m/s, the largest speed tried by aim_speed
-  bool force_numeric = false;     // integrate even where the closed form applies
 };
 
 struct AimSolution {

@@ -67,6 +67,8 @@ struct SolverDef {
   long max_steps = 10'000'000;  // scenarios: traj::default_max_steps
   double min_step = 1e-12;   // s, below this an adaptive run ends with step_underflow
   double initial_step = 0.0; // s, 0 = chosen automatically
+  bool force_numeric = false; // integrate even where the closed form applies (scenarios: solver.numeric, or a method
+                              // other than the default; the CLI's --solver numeric/analytic sets solver.numeric)
 };
 
 struct WindLayer {

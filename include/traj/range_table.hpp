@@ -45,7 +45,6 @@ struct RangeRow {
 struct RangeTableOptions {
   double every = 0.0;  // m, > 0
   double to = std::numeric_limits<double>::infinity();  // m, the last row (infinite: to the end of the flight)
-  bool force_numeric = false;  // integrate even where the closed form applies
 };
 
 using RangeRowSink = std::function<void(const RangeRow&)>;

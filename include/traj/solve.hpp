@@ -25,12 +25,12 @@ struct DownrangeGrid {
 // there (the horizontal position exactly `distance` downrange).
 using DownrangeSink = std::function<void(double distance, const Sample&)>;
 
+// Which solver runs is the problem's (SolverDef::force_numeric); the options say only what to record.
 struct SolveOptions {
-  double interval = 0.0;      // s between output samples (0: no samples except launch and impact)
-  bool force_numeric = false; // integrate even where the closed form applies
+  double interval = 0.0;  // s between output samples (0: no samples except launch and impact)
 };
 
-// True when the closed form applies (gravity only).
+// True when the closed form applies (gravity only). solve() uses it unless p.solver.force_numeric.
 bool closed_form_applies(const Problem& p);
 // Why it does not, for messages: "drag is on", "spin is on", "a rocket is on",
 // "mass_rate is on", "the Earth's rotation is on"; empty when it applies.

@@ -147,7 +147,6 @@ int run(const AimCliOptions& o) {
   const auto len = [&](double m) { return io::from_si(m, io::Dim::length, s.units); };
   const auto spd = [&](double v) { return io::from_si(v, io::Dim::speed, s.units); };
   AimOptions ao;
-  ao.force_numeric = o.input.options_for(s, 0.0).force_numeric;
   ao.miss_tol = io::to_si(1e-6, io::Dim::length, s.units);
   if (!o.miss_tol.empty()) {
     ao.miss_tol = io::parse_quantity(o.miss_tol, io::Dim::length, s.units, "--miss-tolerance");

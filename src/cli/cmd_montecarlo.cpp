@@ -24,7 +24,7 @@
 #include "traj/io/error.hpp"
 #include "traj/io/samples.hpp"
 #include "traj/io/writers.hpp"
-#include "traj/ensemble.hpp"
+#include "traj/batch.hpp"
 #include "traj/random.hpp"
 #include "traj/stats.hpp"
 #include "vary.hpp"
@@ -226,7 +226,7 @@ int merge(const McOptions& o) {
 }
 
 // A block of consecutive samples: the unit of work of a thread, solved
-// together (traj/ensemble.hpp: in SIMD lanes where the scenario allows).
+// together (traj/batch.hpp: in SIMD lanes where the scenario allows).
 constexpr std::uint64_t kBlock = 256;
 struct Draw {
   std::uint64_t first = 0, count = 0;
@@ -283,18 +283,15 @@ int run(const McOptions& o) {
   const std::string units(io::to_string(base.units));
   Warnings warnings("samples");
   warnings.settings(base);
-  const SolveOptions solve_options = o.input.options_for(base, 0.0);  // --solver, solver.numeric
   auto work = [&](const Draw& d, Drawn& out) {
     thread_local std::vector<io::Scenario> scen;
-    thread_local std::vector<Problem> problems;
-    thread_local std::vector<Summary> sums;
-    thread_local std::vector<std::size_t> solved;  // the block's samples that drew a valid scenario
+    thread_local std::vector<const Problem*> problems;  // each sample's, or null for an invalid draw
+    thread_local std::vector<std::optional<Summary>> sums;
     const auto n = static_cast<std::size_t>(d.count);
     scen.resize(n);
     out.recs.resize(n);
     out.failed.assign(n, std::string());
-    problems.clear();
-    solved.clear();
+    problems.assign(n, nullptr);
     for (std::size_t k = 0; k < n; ++k) {
       io::SampleRecord& r = out.recs[k];
       r.sample = d.first + k;
@@ -309,20 +306,20 @@ int run(const McOptions& o) {
       r.range = r.drift = r.apex = r.time_of_flight = r.impact_speed = r.impact_x = r.impact_z = kUndefined;
       try {
         varier.apply(r.values, scen[k]);
-        problems.push_back(scen[k].problem);
-        solved.push_back(k);
+        problems[k] = &scen[k].problem;
       } catch (const io::InputError& e) {
         r.status = "error";
         r.error = fmt::format("sample {}: {}", r.sample, e.what());
         out.failed[k] = fmt::format("sample {} ({}): {}", r.sample, describe_values(paths, r.values), e.what());
       }
     }
-    sums.resize(problems.size());
-    solve_many(problems, sums, solve_options);
-    for (std::size_t j = 0; j < solved.size(); ++j) {
-      const io::Scenario& sc = scen[solved[j]];
-      const Summary& sum = sums[j];
-      io::SampleRecord& r = out.recs[solved[j]];
+    sums.resize(n);
+    solve_batch(problems, sums);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!sums[k]) continue;  // an invalid draw: its error record is written
+      const io::Scenario& sc = scen[k];
+      const Summary& sum = *sums[k];
+      io::SampleRecord& r = out.recs[k];
       warnings.result(sc, sum);
       const auto len = [&](double m) { return io::from_si(m, io::Dim::length, sc.units); };
       r.status = std::string(to_string(sum.status));

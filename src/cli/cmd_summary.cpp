@@ -17,7 +17,7 @@
 #include "traj/io/batch.hpp"
 #include "traj/io/error.hpp"
 #include "traj/io/writers.hpp"
-#include "traj/ensemble.hpp"
+#include "traj/batch.hpp"
 
 namespace traj::cli {
 
@@ -31,7 +31,7 @@ struct SummaryOptions {
 };
 
 // A thread's unit of work: documents read one after another, solved
-// together (traj/ensemble.hpp: in SIMD lanes where the scenarios allow).
+// together (traj/batch.hpp: in SIMD lanes where the scenarios allow).
 // JSON Lines gather up to kBatch lines that are already there (64: eight
 // passes of the lanes, and output small enough to stay off mmap)
 // (DocumentReader::more_ready), so a stream is never held back for more.
@@ -50,8 +50,7 @@ struct Result {
 };
 
 int run(const SummaryOptions& o) {
-  std::vector<io::Override> overrides;
-  for (const std::string& s : o.input.sets) overrides.push_back(io::parse_override(s));
+  const std::vector<io::Override> overrides = o.input.overrides();
   const std::vector<std::string> files = o.input.sources();
   const bool csv = o.format == "csv";
   (void)header_units(o.header_units, o.format, {});  // --header-units with --format json: the usage error
@@ -93,10 +92,8 @@ int run(const SummaryOptions& o) {
   auto work = [&](const Batch& b, Result& r) {
     thread_local std::vector<io::BatchEntry> entries;
     thread_local std::vector<std::size_t> doc_of;  // each entry's document
-    thread_local std::vector<Problem> problems[2];  // by force_numeric
-    thread_local std::vector<Summary> sums[2];
-    thread_local std::vector<std::size_t> slot;  // each entry's place in its problems list
-    thread_local std::vector<int> numeric_of;    // and which list
+    thread_local std::vector<const Problem*> problems;  // each entry's, or null for an invalid one
+    thread_local std::vector<std::optional<Summary>> sums;
     entries.clear();
     doc_of.clear();
     r.text.clear();
@@ -109,9 +106,7 @@ int run(const SummaryOptions& o) {
       doc_of.resize(entries.size(), k);
     }
     r.text.reserve(entries.size() * 2048);  // a JSON summary is ~1.7 kB: no regrowth while the batch is written
-    for (auto& v : problems) v.clear();
-    slot.assign(entries.size(), 0);
-    numeric_of.assign(entries.size(), 0);
+    problems.assign(entries.size(), nullptr);
     for (std::size_t i = 0; i < entries.size(); ++i) {
       io::BatchEntry& e = entries[i];
       if (e.scenario && o.input.solver == SolverChoice::analytic && !closed_form_applies(e.scenario->problem)) {
@@ -119,22 +114,16 @@ int run(const SummaryOptions& o) {
                               closed_form_blocker(e.scenario->problem));
         e.scenario.reset();
       }
-      if (!e.scenario) continue;
-      const int numeric = o.input.options_for(*e.scenario, 0.0).force_numeric ? 1 : 0;
-      numeric_of[i] = numeric;
-      slot[i] = problems[numeric].size();
-      problems[numeric].push_back(e.scenario->problem);
+      if (e.scenario) problems[i] = &e.scenario->problem;
     }
-    for (int numeric = 0; numeric < 2; ++numeric) {
-      sums[numeric].resize(problems[numeric].size());
-      solve_many(problems[numeric], sums[numeric], SolveOptions{0.0, numeric == 1});
-    }
+    sums.resize(entries.size());
+    solve_batch(problems, sums);
     for (std::size_t i = 0; i < entries.size(); ++i) {
       io::BatchEntry& e = entries[i];
       ++r.records;
       r.from_array = r.from_array || e.from_array;
       if (e.scenario) {
-        const Summary& sum = sums[numeric_of[i]][slot[i]];
+        const Summary& sum = *sums[i];
         warnings.settings(*e.scenario);
         warnings.result(*e.scenario, sum);
         r.units.push_back(e.scenario->units);

@@ -78,7 +78,7 @@ int run(const SweepOptions& o) {
     values.resize(p.count);
     for (std::size_t k = 0; k < p.count; ++k) grid.point(p.first + k, values[k]);
     r.text.clear();
-    summarize_points(r.text, varier, o.input, values, p.first, csv, warnings, errors);
+    summarize_points(r.text, varier, values, p.first, csv, warnings, errors);
     r.failed.assign(p.count, std::string());
     for (std::size_t k = 0; k < p.count; ++k) {
       if (!errors[k].empty()) {

@@ -43,7 +43,6 @@ int run(const TableOptions& o) {
   const bool units = header_units(o.header_units, o.format, {s.units}).has_value();
   RangeTableOptions ro;
   ro.every = every.si;
-  ro.force_numeric = o.input.options_for(s, 0.0).force_numeric;
   const bool explicit_to = !o.to.empty();
   if (explicit_to) {
     ro.to = io::parse_table_distance(o.to, s, "--to").si;

@@ -49,9 +49,17 @@ std::vector<std::string> ScenarioInput::sources() const {
   return {"-"};
 }
 
+std::vector<io::Override> ScenarioInput::overrides() const {
+  std::vector<io::Override> out;
+  for (const std::string& s : sets) out.push_back(io::parse_override(s));
+  if (solver != SolverChoice::automatic) {
+    out.push_back(io::Override{"solver.numeric", solver == SolverChoice::numeric ? "true" : "false"});
+  }
+  return out;
+}
+
 std::vector<io::Scenario> ScenarioInput::load() const {
-  std::vector<io::Override> overrides;
-  for (const std::string& s : sets) overrides.push_back(io::parse_override(s));
+  const std::vector<io::Override> overrides = this->overrides();
   const std::vector<std::string> paths = sources();
   std::vector<io::Scenario> all;
   if (paths.empty()) all = io::parse_scenarios("{}", io::SourceInfo{"--set", ""}, overrides);
@@ -85,7 +93,6 @@ std::vector<io::Scenario> ScenarioInput::load() const {
 SolveOptions ScenarioInput::options_for(const io::Scenario& s, double interval_override) const {
   SolveOptions o;
   o.interval = interval_override > 0.0 ? interval_override : (s.interval > 0.0 ? s.interval : io::default_interval(s));
-  o.force_numeric = solver == SolverChoice::numeric || (solver == SolverChoice::automatic && s.force_numeric);
   return o;
 }
 

@@ -81,8 +81,13 @@ struct ScenarioInput {
   // terminal, as if '-' were given. Throws InputError ("no scenario: ...") when there is
   // nothing to read: no file, no --set, and stdin a terminal or empty.
   std::vector<std::string> sources() const;
+  // The --set overrides in order, then --solver's: numeric and analytic are
+  // solver.numeric true and false (the scenario's problem then says which
+  // solver runs, SolverDef::force_numeric, for every point varied from it too).
+  std::vector<io::Override> overrides() const;
   // Loads and validates everything before any output is written.
   std::vector<io::Scenario> load() const;
+  // The output interval: the override when > 0, else the scenario's, else its default.
   SolveOptions options_for(const io::Scenario& s, double interval_override) const;
 };
 

@@ -1,6 +1,6 @@
 #include "vary.hpp"
 
-#include "traj/ensemble.hpp"
+#include "traj/batch.hpp"
 
 #include "traj/io/columns.hpp"
 
@@ -145,12 +145,11 @@ void Grid::point(std::size_t index, std::vector<double>& values) const {
 }
 
 io::Varier load_varier(const std::string& path, const ScenarioInput& in, const std::vector<std::string>& paths) {
-  std::vector<io::Override> overrides;
-  for (const std::string& s : in.sets) overrides.push_back(io::parse_override(s));
+  const std::vector<io::Override> overrides = in.overrides();
   io::SourceInfo src;
   std::string text = "{}";
   if (path.empty()) {
-    if (overrides.empty()) throw io::InputError("no scenario: give a file, '-' for stdin, or --set key=value");
+    if (in.sets.empty()) throw io::InputError("no scenario: give a file, '-' for stdin, or --set key=value");
     src.name = "--set";
   } else {
     src.name = path;
@@ -199,33 +198,30 @@ std::string describe_values(const std::vector<std::string>& paths, const std::ve
   return out;
 }
 
-void summarize_points(std::string& out, const io::Varier& v, const ScenarioInput& in,
+void summarize_points(std::string& out, const io::Varier& v,
                       const std::vector<std::vector<double>>& values, std::size_t first, bool csv, Warnings& warnings,
                       std::vector<std::string>& errors) {
   thread_local std::vector<io::Scenario> scen;
-  thread_local std::vector<Problem> problems;
-  thread_local std::vector<Summary> sums;
+  thread_local std::vector<const Problem*> problems;  // each point's, or null for an invalid one
+  thread_local std::vector<std::optional<Summary>> sums;
   const std::size_t n = values.size();
   scen.resize(n);
   errors.assign(n, std::string());
-  problems.clear();
+  problems.assign(n, nullptr);
   for (std::size_t k = 0; k < n; ++k) {
     try {
       v.apply(values[k], scen[k]);
-      problems.push_back(scen[k].problem);
+      problems[k] = &scen[k].problem;
     } catch (const io::InputError& e) {
       errors[k] = e.what();
     }
   }
-  // Every point has the base scenario's solver settings (a bool is no number --vary could change).
-  SolveOptions so = in.options_for(v.base(), 0.0);
-  sums.resize(problems.size());
-  solve_many(problems, sums, so);
-  std::size_t j = 0;
+  sums.resize(n);
+  solve_batch(problems, sums);
   for (std::size_t k = 0; k < n; ++k) {
     if (errors[k].empty()) {
       const io::Scenario& s = scen[k];
-      const Summary& sum = sums[j++];
+      const Summary& sum = *sums[k];
       warnings.result(s, sum);
       if (csv) {
         append_value_fields(out, values[k]);

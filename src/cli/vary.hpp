@@ -50,11 +50,11 @@ void append_value_fields(std::string& out, const std::vector<double>& values);
 std::string describe_values(const std::vector<std::string>& paths, const std::vector<double>& values);
 
 // Runs and formats a block of varied points (values[k] is point first + k),
-// solved together (traj/ensemble.hpp: in SIMD lanes where the scenario
+// solved together (traj/batch.hpp: in SIMD lanes where the scenario
 // allows): a summary row/line or an error record each, in order; each run
 // goes to warnings.result. errors[k] says why point first + k is invalid
 // ("" when it ran).
-void summarize_points(std::string& out, const io::Varier& v, const ScenarioInput& in,
+void summarize_points(std::string& out, const io::Varier& v,
                       const std::vector<std::vector<double>>& values, std::size_t first, bool csv, Warnings& warnings,
                       std::vector<std::string>& errors);
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "events.hpp"
-#include "traj/ensemble.hpp"
+#include "traj/batch.hpp"
 #include "traj/solve.hpp"
 
 namespace traj {
@@ -32,7 +32,7 @@ std::optional<Summary> fly(Problem& p, const LaunchPolar& l, double target_y, co
   std::optional<Problem> q = o.make(l, target_y);
   if (!q) return std::nullopt;  // a launch the scenario does not allow
   p = std::move(*q);
-  Summary s = solve(p, SolveOptions{0.0, o.force_numeric}, nullptr);
+  Summary s = solve(p, SolveOptions{}, nullptr);
   if (!s.impact) return std::nullopt;
   return s;
 }
@@ -95,31 +95,34 @@ struct Scan {
   std::vector<double> dist;          // the distance itself: a far goal (1e20 m) leaves no trace of it in `value`
 };
 
-// The scan's candidates are solved together (traj/ensemble.hpp: in SIMD
+// The scan's candidates are solved together (traj/batch.hpp: in SIMD
 // lanes where the problem allows), each as fly() would.
 Scan scan_angles(Problem& p, LaunchPolar l, double y, double goal, const Ctx& o) {
   Scan s;
-  const int n = std::max(o.scan_points, 3);
-  std::vector<Problem> candidates;
-  std::vector<std::size_t> at;  // each candidate's point in the scan
-  for (int i = 0; i < n; ++i) {
-    l.angle = o.min_angle + (o.max_angle - o.min_angle) * i / (n - 1);
+  const auto n = static_cast<std::size_t>(std::max(o.scan_points, 3));
+  std::vector<std::optional<Problem>> candidates(n);  // empty: a launch the scenario does not allow
+  std::vector<const Problem*> problems(n, nullptr);
+  for (std::size_t i = 0; i < n; ++i) {
+    l.angle = o.min_angle + (o.max_angle - o.min_angle) * static_cast<double>(i) / static_cast<double>(n - 1);
     s.angle.push_back(l.angle);
-    if (std::optional<Problem> q = o.make(l, y)) {  // else a launch the scenario does not allow
-      candidates.push_back(std::move(*q));
-      at.push_back(static_cast<std::size_t>(i));
-    }
+    candidates[i] = o.make(l, y);
+    if (candidates[i]) problems[i] = &*candidates[i];
   }
-  std::vector<Summary> flights(candidates.size());
-  solve_many(candidates, flights, SolveOptions{0.0, o.force_numeric});
-  s.dist.assign(static_cast<std::size_t>(n), kNaN);
-  for (std::size_t j = 0; j < candidates.size(); ++j) {
-    if (!flights[j].impact) continue;
-    const Vec3 d = offset(candidates[j], flights[j]);
-    s.dist[at[j]] = std::hypot(d.x(), d.z());
+  std::vector<std::optional<Summary>> flights(n);
+  solve_batch(problems, flights);
+  s.dist.assign(n, kNaN);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!flights[i] || !flights[i]->impact) continue;
+    const Vec3 d = offset(*candidates[i], *flights[i]);
+    s.dist[i] = std::hypot(d.x(), d.z());
   }
   for (double d : s.dist) s.value.push_back(d - goal);
-  if (!candidates.empty()) p = std::move(candidates.back());  // as fly() leaves it
+  for (std::size_t i = n; i-- > 0;) {
+    if (candidates[i]) {
+      p = std::move(*candidates[i]);  // as fly() leaves it: the last candidate made
+      break;
+    }
+  }
   return s;
 }
 
@@ -246,7 +249,7 @@ std::optional<RangeRow> zero_row(const Problem& p, LaunchPolar l, double rel, do
   if (!q) return std::nullopt;
   q->sight.look_angle = 0.0;
   std::optional<RangeRow> row;
-  range_table(*q, RangeTableOptions{distance, distance, o.force_numeric}, [&](const RangeRow& r) { row = r; });
+  range_table(*q, RangeTableOptions{distance, distance}, [&](const RangeRow& r) { row = r; });
   return row;
 }
 

@@ -150,8 +150,8 @@ class Lanes8 {
 
 }  // namespace
 
-void solve_many(std::span<const Problem> problems, std::span<Summary> summaries, const SolveOptions& opt) {
-  const SolveOptions one{0.0, opt.force_numeric};
+void solve_many(std::span<const Problem> problems, std::span<Summary> summaries) {
+  const SolveOptions one;
   std::vector<std::size_t> queue;
   std::optional<LaneForces> forces;
   for (std::size_t i = 0; i < problems.size(); ++i) {

@@ -24,8 +24,7 @@ Summary range_table(const Problem& p, const RangeTableOptions& o, const RangeRow
   const Sightline los = sightline(p);
   const System sys(p);  // the Mach number of every row, closed form or not
   const Vec3 r0 = p.launch.position;
-  SolveOptions so;
-  so.force_numeric = o.force_numeric;
+  const SolveOptions so;
   const DownrangeSink rows = [&](double distance, const Sample& s) {
     RangeRow r;
     r.distance = distance;

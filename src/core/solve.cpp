@@ -134,7 +134,7 @@ void complete_numeric(const Problem& p, const DriveCounts& n, Summary& s) {
 
 Summary solve(const Problem& p, const SolveOptions& opt, const SampleSink& sink, const DownrangeGrid& grid,
               const DownrangeSink& rows) {
-  Summary s = closed_form_applies(p) && !opt.force_numeric ? VacuumFlight(p).run(opt.interval, sink, grid, rows)
+  Summary s = closed_form_applies(p) && !p.solver.force_numeric ? VacuumFlight(p).run(opt.interval, sink, grid, rows)
                                                             : integrate(p, opt.interval, sink, grid, rows);
   complete_solve(p, s);
   return s;

@@ -12,7 +12,7 @@
 namespace traj::io {
 
 double time_bound(const Scenario& s) {
-  return simulated_time_bound(s.problem, closed_form_applies(s.problem) && !s.force_numeric);
+  return simulated_time_bound(s.problem, closed_form_applies(s.problem) && !s.problem.solver.force_numeric);
 }
 
 void check_row_count(const Scenario& s, double interval, std::string_view origin) {
@@ -23,7 +23,7 @@ void check_row_count(const Scenario& s, double interval, std::string_view origin
   }
   const double rows = T / interval + 2.0;  // launch, the grid, the final row
   if (rows <= kMaxRows) return;
-  const bool analytic = closed_form_applies(s.problem) && !s.force_numeric;
+  const bool analytic = closed_form_applies(s.problem) && !s.problem.solver.force_numeric;
   const std::string count = std::isfinite(rows) ? fmt::format("about {:.3g}", rows) : "countless";
   throw InputError(fmt::format("{}: {}: {:g} s gives {} rows over {:g} s, more than the limit of {:g}; {}",
                                s.source, origin, interval, count, T, kMaxRows,

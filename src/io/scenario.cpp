@@ -253,7 +253,7 @@ double step_at_least(double x) {
 double default_interval(const Scenario& s) {
   const Problem& p = s.problem;
   // The closed form samples the whole flight; the integrator stops at max_time.
-  const bool analytic = closed_form_applies(p) && !s.force_numeric;
+  const bool analytic = closed_form_applies(p) && !p.solver.force_numeric;
   double T = p.solver.max_time;
   const double flight = flight_time_estimate(p);
   T = analytic ? flight : std::min(T, flight);

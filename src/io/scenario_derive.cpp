@@ -403,7 +403,7 @@ void derive_twist(const Checker& c, const BodyValues& b, Problem& p) {
   p.twist = t;
 }
 
-void derive_solver(const Checker& c, const SolverValues& v, Problem& p, bool& force_numeric) {
+void derive_solver(const Checker& c, const SolverValues& v, Problem& p) {
   if (!v.present) return;
   SolverDef& s = p.solver;
   if (v.method) {
@@ -413,7 +413,7 @@ void derive_solver(const Checker& c, const SolverValues& v, Problem& p, bool& fo
     else if (m == "rk4") s.method = Method::rk4;
     else if (m == "euler") s.method = Method::euler;
     else c.fail("solver.method", fmt::format("expected \"dopri5\", \"dop853\", \"rk4\" or \"euler\", got \"{}\"", m));
-    if (s.method != SolverDef{}.method) force_numeric = true;  // another method than the default: no closed form
+    if (s.method != SolverDef{}.method) s.force_numeric = true;  // another method than the default: no closed form
   }
   s.rtol = v.rtol.value_or(s.rtol);
   c.positive("solver.rtol", s.rtol, Dim::none);
@@ -429,7 +429,7 @@ void derive_solver(const Checker& c, const SolverValues& v, Problem& p, bool& fo
   c.non_negative("solver.initial_step", s.initial_step, Dim::time);
   s.max_steps = v.max_steps.value_or(s.max_steps);
   if (s.max_steps <= 0) c.fail("solver.max_steps", fmt::format("must be > 0, got {}", s.max_steps));
-  force_numeric = v.numeric.value_or(force_numeric);
+  s.force_numeric = v.numeric.value_or(s.force_numeric);
 }
 
 std::optional<LaunchCase> declared_case(const Checker& c, const std::optional<std::string>& name) {
@@ -488,7 +488,6 @@ Scenario derive_zeroed(const Checker& c, const ScenarioValues& v, const Scenario
   Scenario holder;
   holder.values = std::make_shared<const ScenarioValues>(v);
   AimOptions o;
-  o.force_numeric = s.force_numeric;
   o.miss_tol = kZeroTolerance;
   const ZeroSolution z = aim_zero(s.problem, launch_family(holder), *v.launch.zero, o);
   if (!z.found && z.miss <= kZeroTolerance) {
@@ -540,7 +539,7 @@ Scenario derive(const ScenarioValues& v) {
   derive_wind(c, v.wind, p);
   derive_earth(c, v.earth, p);
   derive_twist(c, v.body, p);
-  derive_solver(c, v.solver, p, s.force_numeric);
+  derive_solver(c, v.solver, p);
   if (v.output_present) {
     s.interval = v.output_interval.value_or(0.0);
     c.positive("output.interval", s.interval, Dim::time);

@@ -35,8 +35,10 @@ TEST(AgreementTest, FourLaunchCasesAgreeWithClosedForm) {
                         {"dropped", make(50, 0, 100, 0)}};
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
-    const Summary a = solve(c.p, {0.0, false}, nullptr);
-    const Summary n = solve(c.p, {0.0, true}, nullptr);
+    Problem numeric = c.p;
+    numeric.solver.force_numeric = true;
+    const Summary a = solve(c.p, {}, nullptr);
+    const Summary n = solve(numeric, {}, nullptr);
     EXPECT_EQ(a.solver, "analytic");
     EXPECT_EQ(n.solver, "numeric");
     EXPECT_EQ(n.status, Status::impact);

@@ -215,8 +215,9 @@ TEST(Dop853Test, VacuumAgreesWithClosedForm) {
     p.solver.method = Method::dop853;
     p.solver.rtol = 1e-12;
     p.solver.atol = 1e-12;
-    const Summary a = solve(p, {0.0, false}, nullptr);
-    const Summary n = solve(p, {0.0, true}, nullptr);
+    const Summary a = solve(p, {}, nullptr);
+    p.solver.force_numeric = true;
+    const Summary n = solve(p, {}, nullptr);
     ASSERT_EQ(n.solver, "numeric");
     ASSERT_EQ(n.status, Status::impact);
     EXPECT_NEAR(n.time_of_flight.value(), a.time_of_flight.value(), kAgreeRel * a.time_of_flight.value());

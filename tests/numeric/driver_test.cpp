@@ -42,6 +42,7 @@ Problem vacuum_shot(Method m) {
   p.launch.position = Vec3(0, 2, 0);
   p.solver.method = m;
   p.solver.dt = 0.25;  // s; impact at ~6.3 s and apex at ~3.1 s are far from a multiple
+  p.solver.force_numeric = true;  // integrated, not the closed form
   return p;
 }
 
@@ -51,7 +52,7 @@ TEST(DriverTest, EveryMethodPlacesApexAndImpactInsideTheStep) {
   const VacuumFlight exact(vacuum_shot(Method::dopri5));
   for (Method m : {Method::dopri5, Method::dop853, Method::rk4}) {
     SCOPED_TRACE(name(m));
-    const Summary s = solve(vacuum_shot(m), {0.0, true}, nullptr);
+    const Summary s = solve(vacuum_shot(m), {}, nullptr);
     EXPECT_EQ(s.status, Status::impact);
     EXPECT_EQ(s.solver, "numeric");
     EXPECT_LE(rel(s.time_of_flight.value(), exact.end_time()), kExactRel);
@@ -61,7 +62,7 @@ TEST(DriverTest, EveryMethodPlacesApexAndImpactInsideTheStep) {
     EXPECT_EQ(s.impact.value().x[1], 0.0);  // on the plane
   }
   // Euler is first order, but its impact is still placed inside the step, not at a step end.
-  const Summary e = solve(vacuum_shot(Method::euler), {0.0, true}, nullptr);
+  const Summary e = solve(vacuum_shot(Method::euler), {}, nullptr);
   EXPECT_EQ(e.status, Status::impact);
   EXPECT_NEAR(e.time_of_flight.value(), exact.end_time(), kEulerTimeTol);
   EXPECT_GT(std::fabs(std::remainder(e.time_of_flight.value(), 0.25)), 1e-3);
@@ -72,7 +73,7 @@ TEST(DriverTest, EveryMethodSamplesTheSameGrid) {
   for (Method m : kMethods) {
     SCOPED_TRACE(name(m));
     std::vector<double> times;
-    const Summary s = solve(vacuum_shot(m), {0.1, true}, [&](const Sample& r) { times.push_back(r.t); });
+    const Summary s = solve(vacuum_shot(m), {0.1}, [&](const Sample& r) { times.push_back(r.t); });
     ASSERT_GE(times.size(), 3u);
     EXPECT_EQ(times.front(), 0.0);
     for (std::size_t i = 1; i + 1 < times.size(); ++i) EXPECT_NEAR(times[i], 0.1 * static_cast<double>(i), kTimeTol);

@@ -41,7 +41,9 @@ Rows fly(const Problem& p, double every, double to, bool numeric, double interva
   Rows r;
   SampleSink sink;
   if (samples) sink = [&](const Sample& s) { samples->push_back(s); };
-  r.sum = solve(p, SolveOptions{interval, numeric}, sink, DownrangeGrid{every, to}, [&](double d, const Sample& s) {
+  Problem q = p;
+  q.solver.force_numeric = numeric;
+  r.sum = solve(q, SolveOptions{interval}, sink, DownrangeGrid{every, to}, [&](double d, const Sample& s) {
     r.d.push_back(d);
     r.t.push_back(s.t);
     r.x.push_back(s.x);
@@ -104,7 +106,9 @@ TEST(RangeTableTest, RowsChangeNoStep) {
   const io::Scenario s = scenario(R"({"launch":{"speed":800,"angle":1,"height":2},"drag":{"model":"G7","bc":0.3}})");
   std::vector<Sample> with, without;
   const Rows r = fly(s.problem, 37.0, std::numeric_limits<double>::infinity(), true, 0.01, &with);
-  const Summary plain = solve(s.problem, SolveOptions{0.01, true}, [&](const Sample& x) { without.push_back(x); });
+  Problem numeric = s.problem;
+  numeric.solver.force_numeric = true;
+  const Summary plain = solve(numeric, SolveOptions{0.01}, [&](const Sample& x) { without.push_back(x); });
   EXPECT_GT(r.d.size(), 10u);
   EXPECT_EQ(r.sum.steps, plain.steps);
   EXPECT_EQ(r.sum.time_of_flight, plain.time_of_flight);
@@ -116,7 +120,7 @@ TEST(RangeTableTest, RangeRowMeasuresFromTheSight) {
   // Level line of sight 0.05 m above the muzzle: drop = y0 + h - y, its angle atan(drop / d).
   io::Scenario s = scenario(R"({"gravity":9.8,"launch":{"speed":300,"angle":10,"height":5,"sight_height":0.05}})");
   std::vector<RangeRow> rows;
-  const Summary sum = range_table(s.problem, RangeTableOptions{500.0, 1500.0, false}, [&](const RangeRow& r) {
+  const Summary sum = range_table(s.problem, RangeTableOptions{500.0, 1500.0}, [&](const RangeRow& r) {
     rows.push_back(r);
   });
   EXPECT_EQ(sum.status, Status::downrange);

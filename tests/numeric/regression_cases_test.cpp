@@ -77,7 +77,7 @@ TEST_P(RegressionCaseTest, MatchesReferenceCsv) {
   const io::Scenario& s = scenarios[0];
   ASSERT_EQ(s.units, io::UnitSystem::si) << "reference columns are SI";
   std::string csv = io::trajectory_csv_header(io::Columns::of(s), false);
-  solve(s.problem, SolveOptions{s.interval, s.force_numeric},
+  solve(s.problem, SolveOptions{s.interval},
         [&](const Sample& row) { io::append_trajectory_csv_row(csv, s, io::Columns::of(s), row, false); });
   const Table got = parse_csv(csv);
 

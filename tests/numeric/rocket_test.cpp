@@ -76,7 +76,7 @@ TEST(RocketTest, MidBurnStateMatchesClosedForm) {
   const double m0 = 100, rate = 2, u = 2000;
   const Problem p = constant_burn(60, 40, rate, u);
   double worst = 0;
-  solve(p, {0.5, false}, [&](const Sample& s) {
+  solve(p, {0.5}, [&](const Sample& s) {
     if (s.t <= 0 || s.t >= 20) return;
     worst = std::max(worst, rel(s.x[4], burn_speed(m0, rate, u, kG, s.t)));
     worst = std::max(worst, rel(s.x[1], burn_height(m0, rate, u, kG, s.t)));
@@ -266,7 +266,7 @@ TEST(MassRateTest, SheddingMassAtRestSpeedsUpHorizontally) {
   p.launch.velocity = Vec3(vx0, 0, 0);
   p.mass_rate = MassRateDef{-c, t_stop};
   double worst = 0;
-  const Summary s = solve(p, {0.25, false}, [&](const Sample& r) {
+  const Summary s = solve(p, {0.25}, [&](const Sample& r) {
     const double m = m0 - c * std::min(r.t, t_stop);
     worst = std::max(worst, rel(r.x[3], m0 * vx0 / m));
     worst = std::max(worst, rel(r.x[6], m));

@@ -23,7 +23,7 @@ io::Scenario scenario(const std::string& json, const std::string& dir = "") {
   return io::parse_scenarios(json, io::SourceInfo{"test.json", dir}, {}).at(0);
 }
 
-Summary fly(const io::Scenario& s) { return solve(s.problem, SolveOptions{0.0, s.force_numeric}, nullptr); }
+Summary fly(const io::Scenario& s) { return solve(s.problem, SolveOptions{}, nullptr); }
 
 // The two flights agree in every summary figure to `rel` (relative to the
 // figure's scale).

@@ -85,7 +85,7 @@ Outcome fly(const std::function<Scenario()>& make) {
     o.error = e.what();
     return o;
   }
-  o.summary = solve(o.scenario.problem, SolveOptions{0.0, o.scenario.force_numeric}, nullptr);
+  o.summary = solve(o.scenario.problem, SolveOptions{}, nullptr);
   return o;
 }
 
@@ -116,7 +116,7 @@ bool close(double a, double b) {
     }
   }
   if (a.scenario.launch_case != b.scenario.launch_case || a.scenario.interval != b.scenario.interval ||
-      a.scenario.force_numeric != b.scenario.force_numeric) {
+      a.scenario.problem.solver.force_numeric != b.scenario.problem.solver.force_numeric) {
     return ::testing::AssertionFailure() << "scenario fields differ";
   }
   return ::testing::AssertionSuccess();

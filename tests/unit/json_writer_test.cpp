@@ -79,9 +79,7 @@ TEST(SummaryCsvTest, RowsHaveTheHeaderWidth) {
     const auto scenarios = load_scenarios(std::string(TRAJ_SOURCE_DIR) + "/scenarios/" + f, {});
     ASSERT_EQ(scenarios.size(), 1u) << f;
     Scenario s = scenarios[0];
-    SolveOptions so;
-    so.force_numeric = s.force_numeric;
-    const Summary sum = solve(s.problem, so, nullptr);
+    const Summary sum = solve(s.problem, SolveOptions{}, nullptr);
     std::string row;
     append_summary_csv(row, s, sum);
     EXPECT_EQ(width(row), width(header)) << f << ": " << row;

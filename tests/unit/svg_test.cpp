@@ -192,7 +192,7 @@ TEST(TrajectorySeriesTest, MarkersAtApexAndImpactInScenarioUnits) {
   ASSERT_EQ(batch.size(), 1u);
   const Scenario& sc = batch.front();
   std::vector<Sample> rows;
-  const Summary sum = solve(sc.problem, SolveOptions{0.1, false}, [&](const Sample& r) { rows.push_back(r); });
+  const Summary sum = solve(sc.problem, SolveOptions{0.1}, [&](const Sample& r) { rows.push_back(r); });
   const PlotSeries s =
       trajectory_series(sc, sum, rows, *find_trajectory_column("x"), *find_trajectory_column("y"), sc.units);
   ASSERT_TRUE(s.impact && s.apex);

@@ -24,7 +24,6 @@ struct Scenario {
   Problem problem;
   LaunchCase launch_case = LaunchCase::same_level;  // from the heights (and declared case, if any)
   double interval = 0.0;        // s between output rows; 0 = chosen automatically
-  bool force_numeric = false;   // solver.numeric: integrate even in vacuum
   bool explicit_max_time = false;   // solver.max_time given (else it follows from the problem)
   bool explicit_max_steps = false;  // solver.max_steps given
   // Settings that cannot act in this scenario ("wind: has no effect without
