@@ -7,6 +7,7 @@
 
 #include "scenario_detail.hpp"
 #include "scenario_values.hpp"
+#include "scenario_zero.hpp"
 #include "traj/io/error.hpp"
 
 namespace traj::io {
@@ -121,10 +122,11 @@ void Varier::apply(const std::vector<double>& values, Scenario& out) const {
   }
   try {
     out = detail::derive(*v);
+    out.values = std::move(v);
+    if (out.values->launch.zero) (void)detail::solve_zero(out);  // each point zeroed, as the parser zeroes
   } catch (const InputError& e) {
     throw InputError(fmt::format("{}: {}", m.src.name, e.what()));
   }
-  out.values = std::move(v);
 }
 
 LaunchFamily launch_family(const Scenario& s) {

@@ -10,6 +10,7 @@
 #include "json_reader.hpp"
 #include "scenario_detail.hpp"
 #include "scenario_values.hpp"
+#include "scenario_zero.hpp"
 #include "traj/io/error.hpp"
 #include "traj/io/limits.hpp"
 #include "traj/io/tables.hpp"
@@ -207,6 +208,7 @@ Scenario build_scenario(const json& j, const std::string& prefix, const SourceIn
   auto values = std::make_shared<const ScenarioValues>(read_values(j, prefix, src, index));
   Scenario s = derive(*values);
   s.values = std::move(values);
+  if (s.values->launch.zero) (void)solve_zero(s);
   return s;
 }
 void apply_scenario_override(json& doc, const Override& o) { apply_override(doc, o); }

@@ -14,19 +14,15 @@
 
 #include "scenario_derive.hpp"
 #include "scenario_values.hpp"
-#include "traj/aim.hpp"
 #include "traj/io/error.hpp"
-#include "traj/io/parameters.hpp"
 #include "traj/io/tables.hpp"
 #include "traj/flight_time.hpp"
-#include "traj/solve.hpp"
 #include "traj/spin_drift.hpp"
 #include "traj/vacuum.hpp"
 
 namespace traj::io::detail {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kZeroTolerance = 1e-6;  // m, |drop| at the zero of a solved launch.zero
 
 void Checker::fail(std::string_view path, std::string_view what) const {
   throw InputError(fmt::format("{}: {}", join_path(prefix, path), what));
@@ -127,7 +123,7 @@ void derive_launch(const Checker& c, const LaunchValues& l, Problem& p, bool roc
     c.positive("launch.zero", *l.zero, Dim::length);
     if (!(speed > 0.0)) c.fail("launch.zero", fmt::format("needs a launch speed > 0, got {}", c.show(speed, Dim::speed)));
   }
-  // With a zero, the line of sight until derive() solves the elevation.
+  // With a zero, the line of sight until the zero is solved (scenario_zero.hpp).
   const double angle = l.zero ? p.sight.look_angle : l.angle.value_or(rocket ? kPi / 2 : 0.0);
   if (!(std::fabs(angle) <= kPi / 2 + 1e-15)) {
     c.fail("launch.angle", fmt::format("must be between -90 and 90 deg, got {:g} deg", angle * 180.0 / kPi));
@@ -480,31 +476,6 @@ void note_inert_settings(const ScenarioValues& v, Scenario& s) {
   }
 }
 
-// launch.zero: the elevation that crosses the line of sight at the zero
-// (traj::aim_zero, each candidate derived from these values by the same
-// derivation), then the scenario derived again at that elevation. `s` is
-// the scenario derived with the line of sight as a placeholder elevation.
-Scenario derive_zeroed(const Checker& c, const ScenarioValues& v, const Scenario& s) {
-  Scenario holder;
-  holder.values = std::make_shared<const ScenarioValues>(v);
-  AimOptions o;
-  o.miss_tol = kZeroTolerance;
-  const ZeroSolution z = aim_zero(s.problem, launch_family(holder), *v.launch.zero, o);
-  if (!z.found && z.miss <= kZeroTolerance) {
-    c.fail("launch.look_angle", fmt::format("with the zero's {:g} deg above the line of sight the elevation {:g} deg "
-                                            "is beyond 90 deg",
-                                            z.sight_angle * 180.0 / kPi, z.angle * 180.0 / kPi));
-  }
-  if (!z.found) {
-    c.fail("launch.zero", fmt::format("no elevation at {} crosses the line of sight {} downrange",
-                                      c.show(*v.launch.speed, Dim::speed), c.show(*v.launch.zero, Dim::length)));
-  }
-  ScenarioValues w = v;
-  w.launch.zero.reset();
-  w.launch.angle = z.angle;
-  return derive(w);
-}
-
 }  // namespace
 
 Scenario derive(const ScenarioValues& v) {
@@ -553,7 +524,9 @@ Scenario derive(const ScenarioValues& v) {
   if (!s.explicit_max_time) p.solver.max_time = default_max_time(p);
   if (!s.explicit_max_steps) p.solver.max_steps = default_max_steps(p);
 
-  if (v.launch.zero) return derive_zeroed(c, v, s);
+  // A zero: the bore along the line of sight, until the zero is solved on this scenario
+  // (scenario_zero.hpp). derive() calls no solver.
+  if (v.launch.zero) return s;
 
   s.launch_case = classify(p);
   if (const auto declared = declared_case(c, v.declared_case)) {
