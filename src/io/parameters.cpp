@@ -21,6 +21,14 @@ struct Varier::Impl {
   std::vector<std::string> paths;
   std::vector<std::optional<detail::ValueSetter>> setters;
   bool direct = true;  // every path has a setter
+  // The rifle's zero: the base scenario's solved bore angle above the line of
+  // sight (rad), which every point flies with, unless a path moves the zero
+  // (detail::moves_zero): then each point solves its own.
+  std::optional<double> zero_sight_angle;
+  bool rezero = false;
+
+  // A point derived (its bore along the line of sight, if it has a zero): zeroed as the rule says.
+  void zero(Scenario& s) const { detail::zero_point(s, zero_sight_angle, rezero); }
 
   // --set's route: the values as overrides on the document, parsed again.
   Scenario reparse(const std::vector<double>& values) const {
@@ -29,7 +37,9 @@ struct Varier::Impl {
       detail::apply_scenario_override(d, Override{paths[i], fmt::format("{}", values[i])});
     }
     try {
-      return detail::build_scenario(d, "", src, 0);
+      Scenario s = detail::build_scenario(d, "", src, 0, false);
+      zero(s);
+      return s;
     } catch (const InputError& e) {
       throw InputError(fmt::format("{}: {}", src.name, e.what()));
     }
@@ -48,13 +58,15 @@ Varier::Varier(const std::string& text, const SourceInfo& src, const std::vector
   }
   try {
     for (const Override& o : overrides) detail::apply_scenario_override(m.doc, o);
-    m.base = detail::build_scenario(m.doc, "", src, 0);
+    m.base = detail::build_scenario(m.doc, "", src, 0, false);
+    if (m.base.values->launch.zero) m.zero_sight_angle = detail::solve_zero(m.base);  // once, on the nominal scenario
   } catch (const InputError& e) {
     throw InputError(fmt::format("{}: {}", src.name, e.what()));
   }
   for (const std::string& path : paths) {
     m.setters.push_back(detail::value_setter(*m.base.values, path));
     m.direct = m.direct && m.setters.back().has_value();
+    m.rezero = m.rezero || detail::moves_zero(path);
   }
   // A path no setter knows is tried once now, so a typo ("launch.sped") is
   // one error before the first point, not an error record at every point.
@@ -123,7 +135,7 @@ void Varier::apply(const std::vector<double>& values, Scenario& out) const {
   try {
     out = detail::derive(*v);
     out.values = std::move(v);
-    if (out.values->launch.zero) (void)detail::solve_zero(out);  // each point zeroed, as the parser zeroes
+    m.zero(out);
   } catch (const InputError& e) {
     throw InputError(fmt::format("{}: {}", m.src.name, e.what()));
   }

@@ -197,7 +197,8 @@ json parse_document(std::string_view text, std::string_view source, std::size_t 
     throw InputError(fmt::format("{}: malformed JSON: {}", name(), what));
   }
 }
-Scenario build_scenario(const json& j, const std::string& prefix, const SourceInfo& src, std::size_t index) {
+Scenario build_scenario(const json& j, const std::string& prefix, const SourceInfo& src, std::size_t index,
+                        bool zero) {
   // traj's own outputs piped back in: say what they are rather than "unknown key".
   if (j.is_object() && j.contains("summary") && j.contains("trajectory")) {
     throw InputError("this is traj run's output (a \"summary\"/\"trajectory\" object), not a scenario");
@@ -208,7 +209,7 @@ Scenario build_scenario(const json& j, const std::string& prefix, const SourceIn
   auto values = std::make_shared<const ScenarioValues>(read_values(j, prefix, src, index));
   Scenario s = derive(*values);
   s.values = std::move(values);
-  if (s.values->launch.zero) (void)solve_zero(s);
+  if (zero && s.values->launch.zero) (void)solve_zero(s);
   return s;
 }
 void apply_scenario_override(json& doc, const Override& o) { apply_override(doc, o); }

@@ -14,8 +14,10 @@ namespace traj::io::detail {
 // "source:line" for a line of a file (line > 0), else the source.
 json parse_document(std::string_view text, std::string_view source, std::size_t line = 0);
 // Validates one scenario object; errors name `prefix` + the JSON path (not the source).
-// A scenario with launch.zero is zeroed (scenario_zero.hpp).
-Scenario build_scenario(const json& j, const std::string& prefix, const SourceInfo& src, std::size_t index);
+// A scenario with launch.zero is zeroed (scenario_zero.hpp) unless `zero` is false:
+// then its bore lies along the line of sight, for the caller to zero or aim.
+Scenario build_scenario(const json& j, const std::string& prefix, const SourceInfo& src, std::size_t index,
+                        bool zero = true);
 void apply_scenario_override(json& doc, const Override& o);
 
 }  // namespace traj::io::detail

@@ -50,4 +50,15 @@ void fly_zeroed(Scenario& s, double sight_angle) {
   s.values = std::move(values);
 }
 
+void zero_point(Scenario& s, std::optional<double> nominal, bool rezero) {
+  if (!s.values->launch.zero) return;
+  if (rezero || !nominal) {
+    (void)solve_zero(s);
+  } else {
+    fly_zeroed(s, *nominal);
+  }
+}
+
+bool moves_zero(std::string_view path) { return path == "launch.zero" || path == "launch.sight_height"; }
+
 }  // namespace traj::io::detail

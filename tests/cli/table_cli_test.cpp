@@ -427,27 +427,31 @@ TEST(TableCliTest, BadDistancesAreOneLineExit2) {
   EXPECT_NE(sh.err.find("launch.sight_height: must be >= 0"), std::string::npos) << sh.err;
 }
 
-TEST(TableCliTest, SweepAndMonteCarloSolveTheZeroPerPoint) {
-  // Each sweep point derives again, so its zero is solved at its own speed: the point equals a
-  // summary with that speed set, and differs from the base elevation flown at that speed.
+TEST(TableCliTest, SweepAndMonteCarloKeepTheRiflesZero) {
+  // The zero is the rifle's (docs/many-runs.md): solved once on the scenario as read, so a sweep
+  // point is the base elevation flown at its speed, not a summary zeroed at that speed.
   const RunResult sw = run_traj({"sweep", kRifle, "--vary", "launch.speed=2400,2900", "--format", "json"});
   ASSERT_EQ(sw.rc, 0) << sw.err;
   const auto pts = lines(sw.out);
   ASSERT_EQ(pts.size(), 2u);
   const RunResult base = run_traj({"aim", kRifle, "--zero", "100 yd"});
+  ASSERT_EQ(base.rc, 0) << base.err;
   const std::string base_angle = fmt_angle(nlohmann::json::parse(base.out).at("angle_deg").get<double>());
+  const auto fixed_at = [&](const std::string& speed) {
+    const RunResult r = run_traj({"summary", kRifle, "--set", "launch.zero=null", "--set", "launch.angle=" + base_angle,
+                                  "--set", "launch.speed=" + speed});
+    EXPECT_EQ(r.rc, 0) << r.err;
+    return nlohmann::json::parse(r.out).at("range").get<double>();
+  };
   for (const auto& [i, speed] : {std::pair{0, "2400"}, {1, "2900"}}) {
-    const auto p = nlohmann::json::parse(pts[static_cast<std::size_t>(i)]);
+    const double range = nlohmann::json::parse(pts[static_cast<std::size_t>(i)]).at("range").get<double>();
+    expect_rel(range, fixed_at(speed), 1e-12, "range");
     const RunResult one = run_traj({"summary", kRifle, "--set", std::string("launch.speed=") + speed});
     ASSERT_EQ(one.rc, 0) << one.err;
-    expect_rel(p.at("range").get<double>(), nlohmann::json::parse(one.out).at("range").get<double>(), 1e-12, "range");
-    const RunResult fixed = run_traj({"summary", kRifle, "--set", "launch.zero=null", "--set",
-                                      "launch.angle=" + base_angle, "--set", std::string("launch.speed=") + speed});
-    ASSERT_EQ(fixed.rc, 0) << fixed.err;
-    EXPECT_GT(std::fabs(p.at("range").get<double>() - nlohmann::json::parse(fixed.out).at("range").get<double>()), 1.0)
-        << "the zero was not solved again at " << speed << " ft/s";
+    EXPECT_GT(std::fabs(range - nlohmann::json::parse(one.out).at("range").get<double>()), 1.0)
+        << "the zero was solved again at " << speed << " ft/s";
   }
-  // Monte Carlo likewise: a sample's range is the summary's at its drawn speed.
+  // Monte Carlo likewise: a sample's range is the base elevation's at its drawn speed.
   const std::string samples = ::testing::TempDir() + "table_cli_mc.jsonl";
   const RunResult mc = run_traj({"montecarlo", kRifle, "--samples", "2", "--seed", "3", "--vary-normal",
                                  "launch.speed=2650,30", "--samples-out", samples});
@@ -461,9 +465,7 @@ TEST(TableCliTest, SweepAndMonteCarloSolveTheZeroPerPoint) {
   const auto first = nlohmann::json::parse(line);
   char sp[64];
   std::snprintf(sp, sizeof sp, "%.17g", first.at("launch.speed").get<double>());
-  const RunResult one = run_traj({"summary", kRifle, "--set", std::string("launch.speed=") + sp});
-  ASSERT_EQ(one.rc, 0) << one.err;
-  expect_rel(first.at("range").get<double>(), nlohmann::json::parse(one.out).at("range").get<double>(), 1e-12, "mc range");
+  expect_rel(first.at("range").get<double>(), fixed_at(sp), 1e-12, "mc range");
 }
 
 }  // namespace

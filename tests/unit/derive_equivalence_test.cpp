@@ -3,7 +3,9 @@
 // `--set path=value` through the parser, for every shipped scenario and
 // every path a sweep accepts for it: the numbers and strings the file holds
 // and every scalar path the direct setters know. Invalid values must give
-// the same message both ways.
+// the same message both ways. A rifle's zero is the rifle's (parameters.hpp):
+// both routes fly a point with the base scenario's zero, unless the path
+// moves the zero (scenario_zero.hpp, the one rule both take).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,7 +20,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scenario_detail.hpp"
 #include "scenario_values.hpp"
+#include "scenario_zero.hpp"
 #include "traj/io/error.hpp"
 #include "traj/io/parameters.hpp"
 #include "traj/io/scenario.hpp"
@@ -122,6 +126,31 @@ bool close(double a, double b) {
   return ::testing::AssertionSuccess();
 }
 
+// --set's route: the overrides on the JSON document, parsed again, and the
+// point zeroed by the rule a varied point follows (`nominal`: the base
+// scenario's solved zero; `path`: the varied path).
+Scenario set_route(const std::string& text, const SourceInfo& src, const std::vector<Override>& overrides,
+                   std::optional<double> nominal, const std::string& path) {
+  detail::json d = detail::parse_document(text, src.name);
+  try {
+    for (const Override& o : overrides) detail::apply_scenario_override(d, o);
+    Scenario s = detail::build_scenario(d, "", src, 0, false);
+    detail::zero_point(s, nominal, detail::moves_zero(path));
+    return s;
+  } catch (const InputError& e) {
+    throw InputError(src.name + ": " + e.what());
+  }
+}
+
+// The base scenario's zero (the bore's angle above the line of sight) when it has one: solved once.
+std::optional<double> nominal_zero(const std::string& text, const SourceInfo& src, const std::vector<Override>& cap) {
+  detail::json d = detail::parse_document(text, src.name);
+  for (const Override& o : cap) detail::apply_scenario_override(d, o);
+  Scenario s = detail::build_scenario(d, "", src, 0, false);
+  if (!s.values->launch.zero) return std::nullopt;
+  return detail::solve_zero(s);
+}
+
 std::string read(const std::filesystem::path& p) {
   std::ifstream f(p);
   std::stringstream ss;
@@ -147,6 +176,7 @@ TEST(DeriveEquivalenceTest, EveryShippedScenarioEveryPath) {
       // (a spinning rocket, a huge viscosity) ends in bounded time.
       const std::vector<Override> cap{Override{"solver.max_steps", "20000"}};
       const Varier base(text, src, cap, {});
+      const std::optional<double> nominal = nominal_zero(text, src, cap);
       std::vector<std::pair<std::string, const json*>> found;
       leaves(object, "", found);
       std::vector<std::pair<std::string, std::vector<double>>> cases;
@@ -175,7 +205,7 @@ TEST(DeriveEquivalenceTest, EveryShippedScenarioEveryPath) {
             return s;
           });
           const Outcome b = fly([&] {
-            return parse_scenarios(text, src, {cap[0], Override{path, shortest(value)}}).at(0);
+            return set_route(text, src, {cap[0], Override{path, shortest(value)}}, nominal, path);
           });
           EXPECT_TRUE(same(a, b));
           ++compared;

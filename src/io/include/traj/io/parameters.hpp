@@ -7,6 +7,13 @@
 // path=value`. A path that is not a plain number in the scenario (a string,
 // a flag, a key --set would create inside an array) goes through --set's
 // own route: the value as an override on the JSON document, parsed again.
+//
+// The zero belongs to the rifle: a scenario's launch.zero is solved once, on
+// the base scenario, and every point flies with that bore angle above the
+// line of sight (a speed sweep shows where each speed strikes, not each speed
+// zeroed; a varied launch.look_angle tilts the sight and the bore together).
+// Only a varied launch.zero or launch.sight_height solves the zero again at
+// each point.
 #include <memory>
 #include <optional>
 #include <string>
