@@ -10,6 +10,7 @@
 #include "json_reader.hpp"
 #include "scenario_detail.hpp"
 #include "scenario_values.hpp"
+#include "scenario_zero.hpp"
 #include "traj/io/error.hpp"
 #include "traj/io/limits.hpp"
 #include "traj/io/tables.hpp"
@@ -196,7 +197,8 @@ json parse_document(std::string_view text, std::string_view source, std::size_t 
     throw InputError(fmt::format("{}: malformed JSON: {}", name(), what));
   }
 }
-Scenario build_scenario(const json& j, const std::string& prefix, const SourceInfo& src, std::size_t index) {
+Scenario build_scenario(const json& j, const std::string& prefix, const SourceInfo& src, std::size_t index,
+                        bool zero) {
   // traj's own outputs piped back in: say what they are rather than "unknown key".
   if (j.is_object() && j.contains("summary") && j.contains("trajectory")) {
     throw InputError("this is traj run's output (a \"summary\"/\"trajectory\" object), not a scenario");
@@ -207,6 +209,7 @@ Scenario build_scenario(const json& j, const std::string& prefix, const SourceIn
   auto values = std::make_shared<const ScenarioValues>(read_values(j, prefix, src, index));
   Scenario s = derive(*values);
   s.values = std::move(values);
+  if (zero && s.values->launch.zero) (void)solve_zero(s);
   return s;
 }
 void apply_scenario_override(json& doc, const Override& o) { apply_override(doc, o); }
@@ -253,7 +256,7 @@ double step_at_least(double x) {
 double default_interval(const Scenario& s) {
   const Problem& p = s.problem;
   // The closed form samples the whole flight; the integrator stops at max_time.
-  const bool analytic = closed_form_applies(p) && !s.force_numeric;
+  const bool analytic = closed_form_applies(p) && !p.solver.force_numeric;
   double T = p.solver.max_time;
   const double flight = flight_time_estimate(p);
   T = analytic ? flight : std::min(T, flight);

@@ -14,19 +14,16 @@
 
 #include "scenario_derive.hpp"
 #include "scenario_table.hpp"
-#include "traj/aim.hpp"
+#include "scenario_values.hpp"
 #include "traj/io/error.hpp"
-#include "traj/io/parameters.hpp"
 #include "traj/io/tables.hpp"
 #include "traj/flight_time.hpp"
-#include "traj/solve.hpp"
 #include "traj/spin_drift.hpp"
 #include "traj/vacuum.hpp"
 
 namespace traj::io::detail {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kZeroTolerance = 1e-6;  // m, |drop| at the zero of a solved launch.zero
 
 void Checker::fail(std::string_view path, std::string_view what) const {
   throw InputError(fmt::format("{}: {}", join_path(prefix, path), what));
@@ -128,7 +125,7 @@ void derive_launch(const Checker& c, const LaunchValues& l, Problem& p, bool roc
     c.positive("launch.zero", *l.zero, Dim::length);
     if (!(speed > 0.0)) c.fail("launch.zero", fmt::format("needs a launch speed > 0, got {}", c.show(speed, Dim::speed)));
   }
-  // With a zero, the line of sight until derive() solves the elevation.
+  // With a zero, the line of sight until the zero is solved (scenario_zero.hpp).
   const double angle =
       l.zero ? p.sight.look_angle : (l.angle ? *l.angle : rocket ? kPi / 2 : default_si(key("launch.angle"), c.units));
   if (!(std::fabs(angle) <= kPi / 2 + 1e-15)) {
@@ -406,7 +403,7 @@ void derive_twist(const Checker& c, const BodyValues& b, Problem& p) {
   p.twist = t;
 }
 
-void derive_solver(const Checker& c, const SolverValues& v, Problem& p, bool& force_numeric) {
+void derive_solver(const Checker& c, const SolverValues& v, Problem& p) {
   SolverDef& s = p.solver;
   const std::string m = or_default(v.method, key("solver.method"));
   if (m == "dopri5") s.method = Method::dopri5;
@@ -414,7 +411,7 @@ void derive_solver(const Checker& c, const SolverValues& v, Problem& p, bool& fo
   else if (m == "rk4") s.method = Method::rk4;
   else if (m == "euler") s.method = Method::euler;
   else c.fail("solver.method", fmt::format("expected \"dopri5\", \"dop853\", \"rk4\" or \"euler\", got \"{}\"", m));
-  if (m != key("solver.method").init.word) force_numeric = true;  // another method than the default: no closed form
+  if (m != key("solver.method").init.word) s.force_numeric = true;  // another method than the default: no closed form
   s.rtol = or_default(v.rtol, key("solver.rtol"));
   c.positive("solver.rtol", s.rtol, Dim::none);
   s.atol = or_default(v.atol, key("solver.atol"));
@@ -429,7 +426,7 @@ void derive_solver(const Checker& c, const SolverValues& v, Problem& p, bool& fo
   c.non_negative("solver.initial_step", s.initial_step, Dim::time);
   s.max_steps = v.max_steps.value_or(s.max_steps);
   if (s.max_steps <= 0) c.fail("solver.max_steps", fmt::format("must be > 0, got {}", s.max_steps));
-  force_numeric = v.numeric.value_or(force_numeric);
+  s.force_numeric = v.numeric.value_or(s.force_numeric);
 }
 
 std::optional<LaunchCase> declared_case(const Checker& c, const std::optional<std::string>& name) {
@@ -480,32 +477,6 @@ void note_inert_settings(const ScenarioValues& v, Scenario& s) {
   }
 }
 
-// launch.zero: the elevation that crosses the line of sight at the zero
-// (traj::aim_zero, each candidate derived from these values by the same
-// derivation), then the scenario derived again at that elevation. `s` is
-// the scenario derived with the line of sight as a placeholder elevation.
-Scenario derive_zeroed(const Checker& c, const ScenarioValues& v, const Scenario& s) {
-  Scenario holder;
-  holder.values = std::make_shared<const ScenarioValues>(v);
-  AimOptions o;
-  o.force_numeric = s.force_numeric;
-  o.miss_tol = kZeroTolerance;
-  const ZeroSolution z = aim_zero(s.problem, launch_family(holder), *v.launch.zero, o);
-  if (!z.found && z.miss <= kZeroTolerance) {
-    c.fail("launch.look_angle", fmt::format("with the zero's {:g} deg above the line of sight the elevation {:g} deg "
-                                            "is beyond 90 deg",
-                                            z.sight_angle * 180.0 / kPi, z.angle * 180.0 / kPi));
-  }
-  if (!z.found) {
-    c.fail("launch.zero", fmt::format("no elevation at {} crosses the line of sight {} downrange",
-                                      c.show(*v.launch.speed, Dim::speed), c.show(*v.launch.zero, Dim::length)));
-  }
-  ScenarioValues w = v;
-  w.launch.zero.reset();
-  w.launch.angle = z.angle;
-  return derive(w);
-}
-
 }  // namespace
 
 Scenario derive(const ScenarioValues& v) {
@@ -540,7 +511,7 @@ Scenario derive(const ScenarioValues& v) {
   derive_wind(c, v.wind, p);
   derive_earth(c, v.earth, p);
   derive_twist(c, v.body, p);
-  derive_solver(c, v.solver, p, s.force_numeric);
+  derive_solver(c, v.solver, p);
   if (v.output_present) {
     s.interval = v.output_interval.value_or(0.0);
     c.positive("output.interval", s.interval, Dim::time);
@@ -554,7 +525,9 @@ Scenario derive(const ScenarioValues& v) {
   if (!s.explicit_max_time) p.solver.max_time = default_max_time(p);
   if (!s.explicit_max_steps) p.solver.max_steps = default_max_steps(p);
 
-  if (v.launch.zero) return derive_zeroed(c, v, s);
+  // A zero: the bore along the line of sight, until the zero is solved on this scenario
+  // (scenario_zero.hpp). derive() calls no solver.
+  if (v.launch.zero) return s;
 
   s.launch_case = classify(p);
   if (const auto declared = declared_case(c, v.declared_case)) {
