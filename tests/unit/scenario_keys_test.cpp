@@ -216,9 +216,9 @@ std::string written(const ScenarioKey& k, UnitSystem u) {
                        q.solver.max_time, q.atmosphere.constant.density, q.atmosphere.constant.viscosity};
   for (std::size_t i = 0; i < std::size(fp); ++i)
     if (!near(fp[i], fq[i])) return ::testing::AssertionFailure() << "problem field " << i << ": " << fp[i] << " vs " << fq[i];
-  if (a.force_numeric != b.force_numeric) return ::testing::AssertionFailure() << "force_numeric differs";
-  const Summary x = solve(p, SolveOptions{0.0, a.force_numeric}, nullptr);
-  const Summary y = solve(q, SolveOptions{0.0, b.force_numeric}, nullptr);
+  if (p.solver.force_numeric != q.solver.force_numeric) return ::testing::AssertionFailure() << "force_numeric differs";
+  const Summary x = solve(p, SolveOptions{}, nullptr);
+  const Summary y = solve(q, SolveOptions{}, nullptr);
   if (x.status != y.status) return ::testing::AssertionFailure() << "status differs";
   if (!near(x.final_state.t, y.final_state.t) || !near(x.max_speed, y.max_speed)) {
     return ::testing::AssertionFailure() << "flight differs: t " << x.final_state.t << " vs " << y.final_state.t;
@@ -411,7 +411,7 @@ TEST(ScenarioKeys, DeriveTakesEachDefaultFromItsRow) {
     EXPECT_EQ(p.target.height, row("target.height"));
     EXPECT_EQ(p.solver.method, SolverDef{}.method);
     EXPECT_EQ(word("solver.method"), "dop853");
-    EXPECT_EQ(plain.force_numeric, flag("solver.numeric"));
+    EXPECT_EQ(p.solver.force_numeric, flag("solver.numeric"));
     EXPECT_EQ(p.solver.rtol, row("solver.rtol"));
     EXPECT_EQ(p.solver.atol, row("solver.atol"));
     EXPECT_EQ(p.solver.dt, row("solver.dt"));
