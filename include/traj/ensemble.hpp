@@ -11,13 +11,18 @@ namespace traj {
 
 // Solves each problem as solve(problems[i], opt, nullptr) does (no output
 // samples, no downrange rows: opt.interval is not used) into summaries[i]
-// (the two spans have the same size). Problems in constant air and a uniform wind with gravity, drag
-// (linear, or a constant C_D) and a coefficient spin model, integrated with
-// dop853, go kLanes at a time through SIMD lanes: each lane keeps its own
-// step size and error control and runs the one driver loop, so it takes the
-// same steps and finds the same events as solve(), to the rounding of the
-// arithmetic (tests/unit/ensemble_test.cpp). The others are solved one by one.
+// (the two spans have the same size). The problems integrated with dop853
+// (lanes_accept) go kLanes at a time through SIMD lanes, every force model
+// included (docs/many-runs.md "SIMD lanes"): each lane keeps its own step
+// size and error control and runs the one driver loop, so it takes the same
+// steps and finds the same events as solve(), to the last bit
+// (tests/unit/ensemble_test.cpp). A batch's lanes hold problems of one kind
+// (the same force models, air and wind models as the first); the others,
+// the closed forms and the other methods are solved one by one, in place.
 void solve_many(std::span<const Problem> problems, std::span<Summary> summaries, const SolveOptions& opt = {});
+
+// Whether solve_many integrates p in SIMD lanes (with problems of its kind).
+bool lanes_accept(const Problem& p);
 
 // The instructions the lanes run in on this CPU: "avx512", "avx2" or "baseline".
 std::string_view ensemble_isa();

@@ -1,17 +1,18 @@
 // Ensembles in SIMD lanes: kLanes trajectories advance together, one
-// stepper attempt for all of them (integrators/dop853.hpp on LaneState,
-// forces/lane_forces.hpp), and each lane runs its own DriveLoop and Tracker
+// stepper attempt for all of them (integrators/dop853.hpp on LaneState, the
+// right-hand side LaneSystem: force_model.hpp), and each lane runs its own DriveLoop and Tracker
 // around the attempt, exactly as drive() does for one trajectory: its own
 // step size, acceptance, events on its own dense output. A lane whose run
 // ends takes the next problem at once, so no lane waits for the slowest.
 #include "traj/ensemble.hpp"
 
 #include <array>
+#include <limits>
 #include <optional>
 #include <vector>
 
 #include "driver.hpp"
-#include "forces/lane_forces.hpp"
+#include "force_model.hpp"
 #include "integrators/dop853.hpp"
 #include "solve_detail.hpp"
 #include "tracker.hpp"
@@ -36,12 +37,31 @@ using LaneStepper = Dop853T<LaneState>;
 #define TRAJ_LANE_TARGETS
 #endif
 
-TRAJ_LANE_TARGETS [[gnu::flatten, gnu::noinline]] void attempt_lanes(LaneStepper& st, const LaneForces& f,
+TRAJ_LANE_TARGETS [[gnu::flatten, gnu::noinline]] void attempt_general(LaneStepper& st, const LaneSystem& sys,
+                                                                         const Lanes& t, const LaneState& x,
+                                                                         const LaneState& k1, const Lanes& h,
+                                                                         const Lanes& lim, LaneState& x1,
+                                                                         LaneState& k13, const LaneControl& c,
+                                                                         Lanes& en) {
+  en = st.attempt([&](Lanes tt, const LaneState& xx) { return sys.up_to(tt, xx, lim); }, t, x, k1, h, x1, k13, c);
+}
+
+// lim: each lane's step limit when its step ends on a breakpoint (the
+// left limit there, as drive()'s left_at), +inf otherwise.
+TRAJ_LANE_TARGETS [[gnu::noinline]] void attempt_lanes(LaneStepper& st, const LaneSystem& sys,
                                                                        const Lanes& t, const LaneState& x,
                                                                        const LaneState& k1, const Lanes& h,
-                                                                       LaneState& x1, LaneState& k13,
-                                                                       const LaneControl& c, Lanes& en) {
-  en = st.attempt(f, t, x, k1, h, x1, k13, c);
+                                                                       const Lanes& lim, LaneState& x1,
+                                                                       LaneState& k13, const LaneControl& c,
+                                                                       Lanes& en) {
+  // The path is decided once per step: each stepper instance then inlines
+  // one right-hand side (measured: the general pass inlined beside the fast
+  // one made a golf ball's plain-drag step ~3x slower).
+  if (sys.fast_path() != FastPath::none) {
+    en = st.attempt([&](Lanes, const LaneState& xx) { return sys.fast(xx); }, t, x, k1, h, x1, k13, c);
+  } else {
+    attempt_general(st, sys, t, x, k1, h, lim, x1, k13, c, en);
+  }
 }
 
 const SampleSink kNoSamples;
@@ -51,7 +71,7 @@ const DownrangeSink kNoRows;
 struct Lane {
   std::size_t index = 0;
   const Problem* p = nullptr;
-  std::optional<System> sys;
+  System* sys = nullptr;  // solve_many's, alive for the whole run
   std::optional<Tracker> tracker;
   std::optional<DriveLoop<Dop853, Tracker>> loop;
   Dop853 one;  // this lane's stages, for the dense output of its step
@@ -61,8 +81,8 @@ struct Lane {
 class Lanes8 {
  public:
   Lanes8(std::span<const Problem> problems, std::span<Summary> out, const std::vector<std::size_t>& queue,
-         const LaneForces& forces)
-      : problems_(problems), out_(out), queue_(queue), forces_(forces) {}
+         std::vector<System>& systems)
+      : problems_(problems), out_(out), queue_(queue), systems_(systems), sys_(kLanesOf, systems.front()) {}
 
   void run() {
     for (int l = 0; l < kLanes; ++l) start(l);
@@ -71,7 +91,7 @@ class Lanes8 {
       for (const Lane& ln : lanes_) any = any || ln.active;
       if (!any) return;
       Lanes en;
-      attempt_lanes(stepper_, forces_, t_, x_, k1_, h_, x1_, k13_, ctl_, en);
+      attempt_lanes(stepper_, sys_, t_, x_, k1_, h_, lim_, x1_, k13_, ctl_, en);
       for (int l = 0; l < kLanes; ++l) {
         Lane& ln = lanes_[l];
         if (!ln.active) continue;
@@ -98,17 +118,18 @@ class Lanes8 {
     Lane& ln = lanes_[l];
     ln.active = false;
     while (next_ < queue_.size()) {
-      ln.index = queue_[next_++];
+      const std::size_t k = next_++;
+      ln.index = queue_[k];
       ln.p = &problems_[ln.index];
       const Problem& p = *ln.p;
       ln.loop.reset();
       ln.tracker.reset();
-      ln.sys.emplace(p);
+      ln.sys = &systems_[k];
       const StateVec x0 = make_state(p.launch.position, p.launch.velocity, p.body.mass);
       ln.tracker.emplace(p, *ln.sys, 0.0, kNoSamples, x0, DownrangeGrid{}, kNoRows);
       ln.loop.emplace(p, *ln.sys, *ln.tracker);
       if (ln.loop->prepare()) {
-        forces_.set_lane(l, p);
+        sys_.set_lane(l, *ln.sys);
         ctl_.rtol.set(l, ln.loop->control().rtol);
         ctl_.atol.set(l, ln.loop->control().atol);
         load(l);
@@ -124,6 +145,7 @@ class Lanes8 {
     const DriveLoop<Dop853, Tracker>& loop = *lanes_[l].loop;
     t_.set(l, loop.t());
     h_.set(l, loop.hs());
+    lim_.set(l, loop.on_breakpoint() ? loop.limit() : std::numeric_limits<double>::infinity());
     x_.set_lane(l, loop.x());
     k1_.set_lane(l, loop.k1());
   }
@@ -140,30 +162,43 @@ class Lanes8 {
   std::span<Summary> out_;
   const std::vector<std::size_t>& queue_;
   std::size_t next_ = 0;
-  LaneForces forces_;
+  std::vector<System>& systems_;  // systems_[k]: queue_[k]'s
+  LaneSystem sys_;
   LaneStepper stepper_;
   LaneControl ctl_;
-  Lanes t_ = 0.0, h_ = 0.0;
+  Lanes t_ = 0.0, h_ = 0.0, lim_ = 0.0;
   LaneState x_{}, k1_{}, x1_{}, k13_{};
   std::array<Lane, kLanes> lanes_;
 };
 
 }  // namespace
 
+bool lanes_accept(const Problem& p) {
+  // Every force model runs in lanes (its Lane type); the closed form and the other methods do not.
+  return !closed_form_applies(p) && p.solver.method == Method::dop853;
+}
+
 void solve_many(std::span<const Problem> problems, std::span<Summary> summaries, const SolveOptions& opt) {
   const SolveOptions one{0.0, opt.force_numeric};
   std::vector<std::size_t> queue;
-  std::optional<LaneForces> forces;
+  // The systems of the lanes' problems, built once; their lanes point into them (never moved: reserved).
+  std::vector<System> systems;
+  systems.reserve(problems.size());
+  std::optional<LaneSystem> kind;  // the first lane problem's kind: the others must match it
   for (std::size_t i = 0; i < problems.size(); ++i) {
     const Problem& p = problems[i];
-    if (LaneForces::accepts(p) && (!forces || forces->same_models(p))) {
-      if (!forces) forces.emplace(p);
-      queue.push_back(i);
-    } else {
-      summaries[i] = solve(p, one, nullptr);
+    if (lanes_accept(p)) {
+      systems.emplace_back(p);
+      if (!kind) kind.emplace(kLanesOf, systems.front());
+      if (kind->same_kind(systems.back())) {
+        queue.push_back(i);
+        continue;
+      }
+      systems.pop_back();
     }
+    summaries[i] = solve(p, one, nullptr);
   }
-  if (!queue.empty()) Lanes8(problems, summaries, queue, *forces).run();
+  if (!queue.empty()) Lanes8(problems, summaries, queue, systems).run();
 }
 
 std::string_view ensemble_isa() {

@@ -1,10 +1,17 @@
 #pragma once
 // The right-hand side dx/dt = f(t, x), assembled once per problem from a
 // closed set of small force models (gravity is always on): the one place that
-// visits them. The models receive an environment snapshot; they never look up
-// the atmosphere themselves. Private to the core.
+// visits them, written once over the number type (number.hpp). System is one
+// trajectory's; LaneSystem is kLanes trajectories' in SIMD lanes (the
+// ensemble, ensemble.cpp), built from their Systems, whose every model runs
+// in lanes by its formula over Lanes or lane by lane (its `Lane` type), so a
+// lane computes what its System computes, to the last bit (ensemble_test).
+// The models receive an environment snapshot; they never look up the
+// atmosphere themselves. Private to the core.
 #include <cmath>
+#include <limits>
 #include <optional>
+#include <stdexcept>
 #include <variant>
 #include <vector>
 
@@ -16,6 +23,7 @@
 #include "forces/recovery.hpp"
 #include "forces/standard_drag.hpp"
 #include "forces/thrust.hpp"
+#include "number.hpp"
 #include "traj/atmosphere.hpp"
 #include "traj/problem.hpp"
 #include "traj/result.hpp"
@@ -23,17 +31,110 @@
 
 namespace traj {
 
+// The closed set of force models. A new alternative must say how it runs in
+// lanes (its `Lane` type) and be handled by every visit below, or this does
+// not compile.
 using ForceModel = std::variant<DragForce, StandardDragForce, MagnusForce, ThrustForce, MassRateForce, CoriolisForce,
                                 RecoveryForce>;
+
+template <class V>
+struct LaneModels;
+template <class... Ms>
+struct LaneModels<std::variant<Ms...>> {
+  using type = std::variant<typename Ms::Lane...>;
+};
+// Each model's way of running in lanes, alternative for alternative.
+using LaneForceModel = LaneModels<ForceModel>::type;
+
+// The body's own drag model of a drag definition (none when a spin model's C_D fit owns it).
+ForceModel body_drag_model(const DragDef& def, const BodyDef& body);
 
 // Adds a rocket's thrust model, its breakpoints (each stage's ignition,
 // curve points and burnout, liftoff) and its launch guide (src/core/forces/thrust.cpp).
 void add_rocket(const Problem& p, std::vector<ForceModel>& forces, std::vector<double>& breakpoints,
                 std::optional<LaunchGuide>& guide);
 
-class System {
+// The right-hand side's fast path, decided once: constant air, a uniform wind
+// and drag as the only force, linear (F = -lin v_rel) or with constant Cd
+// (F = -quad |v_rel| v_rel), and a constant-C_L lift (drag_lift).
+enum class FastPath { none, drag, drag_lift };
+
+// Tag of LaneSystem's constructor from a prototype System.
+struct LanesOf {};
+inline constexpr LanesOf kLanesOf{};
+
+template <class T>
+class SystemT {
  public:
-  explicit System(const Problem& p);
+  using Model = std::conditional_t<kIsLanes<T>, LaneForceModel, ForceModel>;
+
+  // One trajectory's system.
+  explicit SystemT(const Problem& p)
+    requires(!kIsLanes<T>);
+  // kLanes trajectories', every lane `proto`'s until set_lane(); proto stays alive.
+  SystemT(LanesOf, const SystemT<double>& proto)
+    requires kIsLanes<T>
+  {
+    fast_ = proto.fast_;
+    constant_air_ = proto.constant_air_;
+    wind_varies_ = proto.wind_varies_;
+    guided_ = proto.guided_;
+    for (const ForceModel& f : proto.forces_) {
+      std::visit([&](const auto& m) { forces_.emplace_back(std::in_place_type<typename std::decay_t<decltype(m)>::Lane>); },
+                 f);
+    }
+    for (int l = 0; l < kLanes; ++l) set_lane(l, proto);
+  }
+
+  // Whether `one` can join these lanes: the same models in the same order,
+  // each of the same kind, the same fast path, air and wind models.
+  bool same_kind(const SystemT<double>& one) const
+    requires kIsLanes<T>
+  {
+    if (one.fast_ != fast_ || one.constant_air_ != constant_air_ || one.wind_varies_ != wind_varies_ ||
+        one.guided_ != guided_ || one.forces_.size() != forces_.size())
+      return false;
+    for (std::size_t i = 0; i < forces_.size(); ++i) {
+      const bool same = std::visit(
+          [](const auto& mine, const auto& theirs) {
+            if constexpr (std::is_same_v<std::decay_t<decltype(mine)>, typename std::decay_t<decltype(theirs)>::Lane>) {
+              return mine.same_kind(theirs);
+            } else {
+              return false;
+            }
+          },
+          forces_[i], one.forces_[i]);
+      if (!same) return false;
+    }
+    return true;
+  }
+
+  // Lane l takes `one`'s values (same_kind(one)); `one` stays alive while the lane is in use.
+  void set_lane(int l, const SystemT<double>& one)
+    requires kIsLanes<T>
+  {
+    gravity_.set(l, one.gravity_);
+    cd_scale_.set(l, one.cd_scale_);
+    air_.set_lane(l, one.air_);
+    atmosphere_.set_lane(l, one.atmosphere_);
+    wind_.set_lane(l, one.wind_);
+    wind_u_.set_lane(l, one.wind_u_);
+    guide_.set_lane(l, one.guide_);
+    lin_.set(l, one.lin_);
+    quad_.set(l, one.quad_);
+    lift_.set_lane(l, one.lift_);
+    for (std::size_t i = 0; i < forces_.size(); ++i) {
+      std::visit(
+          [l](auto& mine, const auto& theirs) {
+            if constexpr (std::is_same_v<std::decay_t<decltype(mine)>, typename std::decay_t<decltype(theirs)>::Lane>) {
+              mine.set_lane(l, theirs);
+            } else {
+              throw std::logic_error("SystemT::set_lane: a lane of another kind (same_kind() was not asked)");
+            }
+          },
+          forces_[i], one.forces_[i]);
+    }
+  }
 
   // Whether p's evaluation takes the plain-drag fast path (simple_drag):
   // drag, linear or with a constant C_D, and at most a constant-C_L lift, as
@@ -41,51 +142,162 @@ class System {
   static bool plain_drag(const Problem& p);
 
   // Inline, so that steppers keep plain drag's evaluation in registers.
-  StateVec operator()(double t, const StateVec& x) const {
+  StateOf<T> operator()(T t, const StateOf<T>& x) const {
     switch (fast_) {
       case Fast::drag: return simple_drag<false>(x);
       case Fast::drag_lift: return simple_drag<true>(x);
       case Fast::none: break;
     }
-    return eval(t, x, nullptr);
+    return eval_general(t, x, nullptr, MaskOf<T>{});
   }
-  Diagnostics diagnostics(double t, const StateVec& x, bool left = false) const;
+  // The fast path's evaluation alone (fast_path() != FastPath::none), for
+  // a stepper that decides the path once per step rather than per stage.
+  FastPath fast_path() const { return fast_; }
+  StateOf<T> fast(const StateOf<T>& x) const {
+    return fast_ == Fast::drag_lift ? simple_drag<true>(x) : simple_drag<false>(x);
+  }
+  // dx/dt, at a lane's step limit `lim` (a breakpoint; +inf: none) and past
+  // it the left limit there, as drive() evaluates a step that ends on a breakpoint.
+  StateOf<T> up_to(T t, const StateOf<T>& x, T lim) const
+    requires kIsLanes<T>
+  {
+    if (fast_ != Fast::none) return (*this)(t, x);  // no breakpoints
+    const MaskOf<T> past = t >= lim;
+    return eval_general(select(past, lim, t), x, nullptr, past);
+  }
+
+  Diagnostics diagnostics(double t, const StateVec& x, bool left = false) const
+    requires(!kIsLanes<T>)
+  {
+    Diagnostics d;
+    eval_general(t, x, &d, left);
+    return d;
+  }
   // Mach number of the air-relative velocity at state x: |v - wind(r)| / c(y).
-  double mach(const StateVec& x) const;
+  double mach(const StateVec& x) const
+    requires(!kIsLanes<T>);
   // dx/dt just before t (differs from operator() only at a breakpoint).
-  StateVec left_limit(double t, const StateVec& x) const { return eval(t, x, nullptr, true); }
+  StateVec left_limit(double t, const StateVec& x) const
+    requires(!kIsLanes<T>)
+  {
+    if (fast_ != Fast::none) return (*this)(t, x);
+    return eval_general(t, x, nullptr, true);
+  }
 
   // Times (s) where the right-hand side is not smooth; the driver ends steps on them.
   const std::vector<double>& breakpoints() const { return breakpoints_; }
-  const std::optional<LaunchGuide>& guide() const { return guide_; }
+  const std::optional<LaunchGuide>& guide() const
+    requires(!kIsLanes<T>)
+  {
+    return guide_.value;
+  }
   // The rocket left the rail at t: from then on the rail no longer guides it.
-  void leave_rail(double t) {
-    if (guide_) guide_->left_rail = t;
+  void leave_rail(double t)
+    requires(!kIsLanes<T>)
+  {
+    if (guide_.value) guide_.value->left_rail = t;
   }
 
   // The recovery devices (none: nullptr), and switching device i on at time t
   // (its deployment and the end of its inflation become breakpoints).
-  const RecoveryForce* recovery() const;
-  void deploy(std::size_t i, double t);
+  const RecoveryForce* recovery() const
+    requires(!kIsLanes<T>);
+  void deploy(std::size_t i, double t)
+    requires(!kIsLanes<T>);
   // s, the rocket's ejection (the last stage's burnout + delay; infinity without one).
   double ejection_time() const { return ejection_; }
 
  private:
-  StateVec eval(double t, const StateVec& x, Diagnostics* diag, bool left = false) const;
-  StateVec eval_general(double t, const StateVec& x, Diagnostics* diag, bool left) const;
+  template <class>
+  friend class SystemT;
+
+  // One pass with the models' apply() inlined (flatten: measured ~25% fewer
+  // instructions per evaluation than a call per model), a single division by
+  // the mass and direct stores.
+  [[gnu::flatten]] StateOf<T> eval_general(T t, const StateOf<T>& x, Diagnostics* diag, MaskOf<T> left) const {
+    ForceInputsT<T> in;
+    in.t = t;
+    in.left = left;
+    in.r = Vec3Of<T>(x[0], x[1], x[2]);
+    in.v = Vec3Of<T>(x[3], x[4], x[5]);
+    in.mass = x[6];
+    in.v_rel = in.v - wind_at(in.r);
+    in.speed_rel = norm_of(in.v_rel);
+    in.air = air_at(in.r[1]);
+
+    if constexpr (!kIsLanes<T>) {
+      if (diag) diag->mach = in.speed_rel / in.air.speed_of_sound;
+    }
+    ForceSumT<T> sum;
+    for (const Model& f : forces_) {
+      std::visit([&](const auto& model) { model.apply(in, sum, diag); }, f);
+    }
+    // The one place DragDef::cd_scale acts: on the body's drag of whichever model.
+    const Vec3Of<T> force = sum.force + cd_scale_ * sum.drag;
+    if constexpr (!kIsLanes<T>) {
+      if (diag) diag->cd *= cd_scale_;
+    }
+    const T inv_m = 1.0 / in.mass;
+    StateOf<T> dx;
+    dx[0] = in.v[0];
+    dx[1] = in.v[1];
+    dx[2] = in.v[2];
+    dx[3] = force[0] * inv_m + sum.acceleration[0];
+    dx[4] = force[1] * inv_m + sum.acceleration[1] - gravity_;
+    dx[5] = force[2] * inv_m + sum.acceleration[2];
+    dx[6] = sum.mass_rate;
+    dx[7] = 0.0;
+    if (guided_) {
+      for (int l = 0; l < (kIsLanes<T> ? kLanes : 1); ++l) {
+        const std::optional<LaunchGuide>& g = guide_.at(l);
+        if (!g) continue;
+        Vec3 a(lane_of(dx[3], l), lane_of(dx[4], l), lane_of(dx[5], l));
+        Vec3 v(lane_of(in.v[0], l), lane_of(in.v[1], l), lane_of(in.v[2], l));
+        g->constrain(lane_of(t, l), Vec3(lane_of(in.r[0], l), lane_of(in.r[1], l), lane_of(in.r[2], l)), a, v);
+        for (int i = 0; i < 3; ++i) {
+          set_lane_of(dx[i], l, v[i]);
+          set_lane_of(dx[3 + i], l, a[i]);
+        }
+      }
+    }
+    return dx;
+  }
+
+  Vec3Of<T> wind_at(const Vec3Of<T>& r) const {
+    if (!wind_varies_) return wind_u_;
+    if constexpr (kIsLanes<T>) {
+      LaneVec3 w;
+      for (int l = 0; l < kLanes; ++l) w.set_lane(l, wind_.at(l).at(r.lane(l)));
+      return w;
+    } else {
+      return wind_.value.at(r);
+    }
+  }
+  AirOf<T> air_at(T y) const {
+    if (constant_air_) return air_;
+    if constexpr (kIsLanes<T>) {
+      LaneAir a;
+      for (int l = 0; l < kLanes; ++l) a.set_lane(l, atmosphere_.at(l).at(y[l]));
+      return a;
+    } else {
+      return atmosphere_.value.at(y);
+    }
+  }
+  static void set_lane_of(double& x, int, double v) { x = v; }
+  static void set_lane_of(Lanes& x, int l, double v) { x.set(l, v); }
 
   // The same forces as the general pass for plain drag, and optionally a
   // constant-C_L lift (fast_), as a direct formula: most of the time of such a
   // trajectory is spent here.
   template <bool Lift>
-  StateVec simple_drag(const StateVec& x) const {
+  StateOf<T> simple_drag(const StateOf<T>& x) const {
     // Everything but the square root is off its dependency chain.
-    const double inv_m = 1.0 / x[6];
-    const double lin_m = lin_ * inv_m, quad_m = quad_ * inv_m;
-    const double ux = x[3] - wind_.velocity[0], uy = x[4] - wind_.velocity[1], uz = x[5] - wind_.velocity[2];
-    const double u = std::sqrt(ux * ux + uy * uy + uz * uz);
-    const double c = lin_m + quad_m * u;
-    StateVec dx;  // direct stores: Eigen's comma initializer costs ~10 instructions more here
+    const T inv_m = 1.0 / x[6];
+    const T lin_m = lin_ * inv_m, quad_m = quad_ * inv_m;
+    const T ux = x[3] - wind_u_[0], uy = x[4] - wind_u_[1], uz = x[5] - wind_u_[2];
+    const T u = sqrt_of(ux * ux + uy * uy + uz * uz);
+    const T c = lin_m + quad_m * u;
+    StateOf<T> dx;  // direct stores: Eigen's comma initializer costs ~10 instructions more here
     dx[0] = x[3];
     dx[1] = x[4];
     dx[2] = x[5];
@@ -94,7 +306,7 @@ class System {
     dx[5] = -c * uz;
     if constexpr (Lift) {
       // 1/2 rho |u|^2 A C_L along axis x u^: (lift_ |u| / m) (axis x u).
-      const double l = u * inv_m;
+      const T l = u * inv_m;
       dx[3] += l * (lift_[1] * uz - lift_[2] * uy);
       dx[4] += l * (lift_[2] * ux - lift_[0] * uz);
       dx[5] += l * (lift_[0] * uy - lift_[1] * ux);
@@ -104,24 +316,29 @@ class System {
     return dx;
   }
 
-  double gravity_;
-  AtmosphereDef atmosphere_;
-  bool constant_air_;
-  WindDef wind_;
-  bool wind_varies_;  // layers or segments: the wind depends on the position
-  double cd_scale_;   // DragDef::cd_scale (1 without drag)
-  std::vector<ForceModel> forces_;
-  std::vector<double> breakpoints_;
-  std::optional<LaunchGuide> guide_;
-  double ejection_ = kNever;
   void add_breakpoint(double t);
-  // Fast path, decided once: constant air, a uniform wind and drag as the only
-  // force, linear (F = -lin v_rel) or with constant Cd (F = -quad |v_rel| v_rel).
-  enum class Fast { none, drag, drag_lift };
+
+  T gravity_ = 9.8;    // m/s^2
+  T cd_scale_ = 1.0;   // DragDef::cd_scale (1 without drag)
+  bool constant_air_ = true;
+  AirOf<T> air_{};     // the constant atmosphere's air (constant_air_)
+  PerTrajectory<T, AtmosphereDef> atmosphere_;
+  bool wind_varies_ = false;  // layers or segments: the wind depends on the position
+  PerTrajectory<T, WindDef> wind_;
+  Vec3Of<T> wind_u_{};        // m/s, the uniform wind (!wind_varies_)
+  std::vector<Model> forces_;
+  bool guided_ = false;       // a launch guide (pad, rail)
+  PerTrajectory<T, std::optional<LaunchGuide>> guide_;
+  std::vector<double> breakpoints_;  // one trajectory's (the ensemble's lanes each use their own System's)
+  double ejection_ = kNever;
+  using Fast = FastPath;
   Fast fast_ = Fast::none;
-  Vec3 lift_ = Vec3::Zero();  // kg/m, 1/2 rho A C_L sign(omega) along the spin axis
-  double lin_ = 0.0;   // kg/s
-  double quad_ = 0.0;  // kg/m, 1/2 rho A Cd
+  Vec3Of<T> lift_{};  // kg/m, 1/2 rho A C_L sign(omega) along the spin axis
+  T lin_ = 0.0;       // kg/s
+  T quad_ = 0.0;      // kg/m, 1/2 rho A Cd
 };
+
+using System = SystemT<double>;
+using LaneSystem = SystemT<Lanes>;
 
 }  // namespace traj

@@ -14,9 +14,13 @@ namespace traj {
 
 inline constexpr int kLanes = 8;
 
-struct Lanes {
-  using V = double __attribute__((vector_size(kLanes * sizeof(double))));
-  using M = long __attribute__((vector_size(kLanes * sizeof(long))));  // comparison masks: -1 true, 0 false
+// Aligned to their size in every clone: the baseline build would give them
+// 16 bytes (its widest vector), but the AVX2 and AVX-512 clones load them
+// with instructions that need 32 and 64; the models in a LaneSystem live on
+// the heap, where only the type's own alignment holds.
+struct alignas(64) Lanes {
+  using V = double __attribute__((vector_size(kLanes * sizeof(double)), aligned(64)));
+  using M = long __attribute__((vector_size(kLanes * sizeof(long)), aligned(64)));  // comparison masks: -1 true, 0 false
   V v;
 
   Lanes() = default;
@@ -49,6 +53,7 @@ struct Lanes {
 inline Lanes::M operator>(Lanes a, Lanes b) { return a.v > b.v; }
 inline Lanes::M operator<(Lanes a, Lanes b) { return a.v < b.v; }
 inline Lanes::M operator<=(Lanes a, Lanes b) { return a.v <= b.v; }
+inline Lanes::M operator>=(Lanes a, Lanes b) { return a.v >= b.v; }
 inline Lanes::M operator==(Lanes a, Lanes b) { return a.v == b.v; }
 inline Lanes::M operator!=(Lanes a, Lanes b) { return a.v != b.v; }
 inline Lanes select(Lanes::M m, Lanes a, Lanes b) { return m ? a.v : b.v; }
@@ -65,6 +70,35 @@ inline Lanes lane_exp(Lanes a) {
   for (int i = 0; i < kLanes; ++i) r.v[i] = std::exp(a.v[i]);
   return r;
 }
+
+// A 3-vector of lanes (position, velocity, a force): component i of every lane in c[i],
+// with the arithmetic the force models use on Vec3.
+struct LaneVec3 {
+  Lanes c[3];
+
+  LaneVec3() = default;
+  LaneVec3(Lanes x, Lanes y, Lanes z) : c{x, y, z} {}
+  static LaneVec3 zero() { return LaneVec3(0.0, 0.0, 0.0); }
+  Lanes& operator[](int i) { return c[i]; }
+  const Lanes& operator[](int i) const { return c[i]; }
+
+  Vec3 lane(int l) const { return Vec3(c[0][l], c[1][l], c[2][l]); }
+  void set_lane(int l, const Vec3& v) {
+    for (int i = 0; i < 3; ++i) c[i].set(l, v[i]);
+  }
+  LaneVec3& operator+=(const LaneVec3& b) {
+    for (int i = 0; i < 3; ++i) c[i] += b.c[i];
+    return *this;
+  }
+  LaneVec3& operator-=(const LaneVec3& b) {
+    for (int i = 0; i < 3; ++i) c[i] -= b.c[i];
+    return *this;
+  }
+  friend LaneVec3 operator+(const LaneVec3& a, const LaneVec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+  friend LaneVec3 operator-(const LaneVec3& a, const LaneVec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+  friend LaneVec3 operator*(Lanes k, const LaneVec3& a) { return {k * a[0], k * a[1], k * a[2]}; }
+  friend LaneVec3 operator*(double k, const LaneVec3& a) { return {k * a[0], k * a[1], k * a[2]}; }
+};
 
 // The integrated state of kLanes trajectories: component i of every lane in c[i].
 struct LaneState {

@@ -4,12 +4,13 @@
 // evaluation, then whole runs (status, steps, events, figures).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "force_model.hpp"
-#include "forces/lane_forces.hpp"
 #include "traj/ensemble.hpp"
 #include "traj/io/scenario.hpp"
 #include "traj/solve.hpp"
@@ -48,48 +49,101 @@ const std::vector<std::string> kLaneKinds = {
     R"("drag": {"cd": 0.3}, "solver": {"initial_step": 0.01})",
 };
 
-TEST(EnsembleTest, AcceptsTheLaneKindsOnly) {
-  for (const std::string& k : kLaneKinds) EXPECT_TRUE(LaneForces::accepts(problem_of(golf(k)))) << k;
-  for (const std::string& k : {std::string(R"("drag": {"cd": "smooth_sphere"})"),
-                               std::string(R"("drag": {"cd": 0.25}, "spin": {"rate": 30, "model": "kutta_sphere"})"),  // Kutta
-                               std::string(R"("drag": {"cd": 0.25}, "solver": {"method": "dopri5"})"),
-                               std::string(R"("drag": {"cd": 0.25}, "atmosphere": {"model": "isa"})"),
-                               std::string(R"("drag": {"cd": 0.25}, "earth": {"latitude": 45, "azimuth": 0})"),
-                               std::string()}) {  // vacuum: the closed form
-    EXPECT_FALSE(LaneForces::accepts(problem_of(golf(k)))) << k;
+// Kinds that once ran one by one: every force model now runs in the lanes,
+// by its formula over Lanes or lane by lane (its `Lane` type).
+const std::vector<std::string> kOtherKinds = {
+    R"("drag": {"cd": "smooth_sphere"})",
+    R"("drag": {"cd": 0.25}, "spin": {"rate": 30, "model": "kutta_sphere"})",
+    R"("drag": {"cd": 0.25}, "atmosphere": {"model": "isa"})",
+    R"("drag": {"cd": 0.25}, "earth": {"latitude": 45, "azimuth": 30})",
+    R"("drag": {"cd": 0.25}, "wind": {"velocity": [1, 0, 0], "layers": [{"altitude": 3, "velocity": [4, 0, 1]}, {"altitude": 30, "velocity": [6, 0, 2]}]})",
+};
+
+// Every shipped scenario's problems (a file may hold several).
+std::vector<std::pair<std::string, Problem>> shipped_problems() {
+  std::vector<std::pair<std::string, Problem>> out;
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(TRAJ_SOURCE_DIR) + "/scenarios")) {
+    if (e.path().extension() == ".json") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) {
+    int i = 0;
+    for (const io::Scenario& s : io::load_scenarios(f.string(), {})) {
+      out.emplace_back(f.filename().string() + " #" + std::to_string(i++), s.problem);
+    }
+  }
+  return out;
+}
+
+TEST(EnsembleTest, LanesTakeEveryDop853Problem) {
+  for (const std::string& k : kLaneKinds) EXPECT_TRUE(lanes_accept(problem_of(golf(k)))) << k;
+  for (const std::string& k : kOtherKinds) EXPECT_TRUE(lanes_accept(problem_of(golf(k)))) << k;
+  EXPECT_FALSE(lanes_accept(problem_of(golf(R"("drag": {"cd": 0.25}, "solver": {"method": "dopri5"})"))));
+  EXPECT_FALSE(lanes_accept(problem_of(golf(""))));  // vacuum: the closed form
+}
+
+// The lanes' right-hand side against each lane's System, bit for bit, at
+// three states; lane l flies problem ps[l].
+void expect_lanes_equal_system(const std::vector<Problem>& ps, const std::string& what) {
+  std::vector<System> one;
+  one.reserve(ps.size());
+  for (const Problem& p : ps) one.emplace_back(p);
+  LaneSystem f(kLanesOf, one[0]);
+  for (int l = 0; l < kLanes; ++l) {
+    ASSERT_TRUE(f.same_kind(one[l])) << what << " lane " << l;
+    f.set_lane(l, one[l]);
+  }
+  const double m = ps[0].body.mass;
+  for (const StateVec& x0 : {make_state(Vec3(0, 0, 0), Vec3(70, 15, 0), m),
+                             make_state(Vec3(30, 8, -2), Vec3(-5, -20, 4), 0.97 * m),
+                             make_state(Vec3(0, 1, 0), Vec3(0, 0, 0), 0.9 * m)}) {
+    LaneState x{};
+    Lanes t = 0.0;
+    for (int l = 0; l < kLanes; ++l) {
+      StateVec xl = x0;
+      xl[3] += l;
+      xl[6] *= ps[l].body.mass / m;
+      x.set_lane(l, xl);
+      t.set(l, 0.25 * l);
+    }
+    const LaneState dx = f(t, x);
+    for (int l = 0; l < kLanes; ++l) {
+      const StateVec want = one[l](t[l], x.lane(l));
+      for (int i = 0; i < 8; ++i) {
+        EXPECT_EQ(dx[i][l], want[i]) << what << " lane " << l << " i " << i;
+      }
+    }
   }
 }
 
-TEST(EnsembleTest, LaneForcesEqualSystem) {
-  for (const std::string& kind : kLaneKinds) {
+TEST(EnsembleTest, LaneSystemEqualsSystem) {
+  std::vector<std::string> kinds = kLaneKinds;
+  kinds.insert(kinds.end(), kOtherKinds.begin(), kOtherKinds.end());
+  for (const std::string& kind : kinds) {
     std::vector<Problem> ps;
-    for (int l = 0; l < kLanes; ++l) ps.push_back(problem_of(golf(kind, 40.0 + 5.0 * l)));
-    LaneForces f(ps[0]);
     for (int l = 0; l < kLanes; ++l) {
-      ASSERT_TRUE(f.same_models(ps[l]));
+      ps.push_back(problem_of(golf(kind, 40.0 + 5.0 * l)));
       ps[l].body.mass *= 1.0 + 0.01 * l;  // each lane its own values
-      f.set_lane(l, ps[l]);
     }
-    for (const StateVec& x0 : {make_state(Vec3(0, 0, 0), Vec3(70, 15, 0), 0.0459),
-                               make_state(Vec3(30, 8, -2), Vec3(-5, -20, 4), 0.05),
-                               make_state(Vec3(0, 1, 0), Vec3(0, 0, 0), 0.04)}) {
-      LaneState x{};
-      Lanes t = 0.0;
-      for (int l = 0; l < kLanes; ++l) {
-        StateVec xl = x0;
-        xl[3] += l;
-        xl[6] = ps[l].body.mass;
-        x.set_lane(l, xl);
-        t.set(l, 0.25 * l);
-      }
-      const LaneState dx = f(t, x);
-      for (int l = 0; l < kLanes; ++l) {
-        const StateVec want = System(ps[l])(t[l], x.lane(l));
-        for (int i = 0; i < 8; ++i) {
-          EXPECT_EQ(dx[i][l], want[i]) << kind << " lane " << l << " i " << i;
-        }
-      }
-    }
+    expect_lanes_equal_system(ps, kind);
+  }
+}
+
+// Lane l's copy of p: launch speed and mass 1 % and 0.1 % apart.
+Problem varied(const Problem& p, int l) {
+  Problem q = p;
+  q.launch.velocity *= 1.0 + 0.01 * l;
+  q.body.mass *= 1.0 + 0.001 * l;
+  return q;
+}
+
+TEST(EnsembleTest, LaneSystemEqualsSystemForEveryShippedScenario) {
+  for (const auto& [name, p] : shipped_problems()) {
+    if (!lanes_accept(p)) continue;
+    std::vector<Problem> ps;
+    for (int l = 0; l < kLanes; ++l) ps.push_back(varied(p, l));
+    expect_lanes_equal_system(ps, name);
   }
 }
 
@@ -149,10 +203,34 @@ TEST(EnsembleTest, EachKindRunsAsSolveDoes) {
   }
 }
 
+TEST(EnsembleTest, EveryShippedScenarioRunsAsSolveDoes) {
+  // 11 of each (a full pass of the lanes and a partial one): rockets with
+  // rails, stages and parachutes, rifles with G1/G7 and wind segments, ISA,
+  // Coriolis, C_D(Re) and mass_rate, each as solve() runs it.
+  int in_lanes = 0;
+  for (const auto& [name, p] : shipped_problems()) {
+    in_lanes += lanes_accept(p) ? 1 : 0;
+    std::vector<Problem> ps;
+    for (int i = 0; i < 11; ++i) ps.push_back(varied(p, i));
+    SCOPED_TRACE(name);
+    expect_same_runs(ps);
+  }
+  EXPECT_GE(in_lanes, 30);  // most shipped scenarios are dop853's
+}
+
+TEST(EnsembleTest, OtherKindsRunAsSolveDoes) {
+  for (const std::string& kind : kOtherKinds) {
+    std::vector<Problem> ps;
+    for (int i = 0; i < 11; ++i) ps.push_back(problem_of(golf(kind, 10.0 + 9.0 * i)));
+    SCOPED_TRACE(kind);
+    expect_same_runs(ps);
+  }
+}
+
 TEST(EnsembleTest, MixedBatchRunsAsSolveDoes) {
-  // Kinds of every sort in one call: those unlike the first lane kind, and
-  // those outside the lanes (the closed form, Kutta lift, C_D(Re), a rocket
-  // on a rail, English units), are solved one by one, in place.
+  // Kinds of every sort in one call: those unlike the first lane kind go
+  // through lanes of their own kind or one by one, and the closed form is
+  // solved in place.
   std::vector<Problem> ps;
   for (int i = 0; i < 6; ++i) {
     ps.push_back(problem_of(golf(kLaneKinds[3], 50.0 + i)));

@@ -3,7 +3,7 @@
 // Rt = 1/2 rho v^2 A Cd on the air-relative velocity, with Cd constant, a
 // function of Reynolds number (smooth sphere), or a user table Cd(Re) or
 // Cd(Mach); or a standard drag function scaled by a ballistic coefficient
-// (StandardDrag below; its force model is src/core/forces/standard_drag.cpp).
+// (StandardDrag below; its force model is src/core/forces/standard_drag.hpp).
 #include <string>
 #include <variant>
 #include <vector>

@@ -58,24 +58,10 @@ double TableCd::at_x(double v) const {
 }
 
 double cd_at(const CdModel& model, double re, double mach) {
-  return std::visit(
-      [re, mach](const auto& m) -> double {
-        using M = std::decay_t<decltype(m)>;
-        if constexpr (std::is_same_v<M, ConstantCd>) {
-          return m.cd;
-        } else if constexpr (std::is_same_v<M, SmoothSphereCd>) {
-          return m.at(re);
-        } else {
-          return m.at(re, mach);
-        }
-      },
-      model);
-}
-
-bool cd_is_constant(const CdModel& model) { return std::holds_alternative<ConstantCd>(model); }
-
-double reynolds(double speed, double length, double kinematic_viscosity) {
-  return speed * length / kinematic_viscosity;
+  return std::visit(Overloaded{[](const ConstantCd& m) { return m.cd; },
+                               [re](const SmoothSphereCd& m) { return m.at(re); },
+                               [re, mach](const TableCd& m) { return m.at(re, mach); }},
+                    model);
 }
 
 }  // namespace traj

@@ -1,6 +1,8 @@
 #pragma once
-// The drag force model (definitions: include/traj/forces/drag.hpp). Private to the core.
+// The drag force model (definitions: include/traj/forces/drag.hpp), written
+// once over the number type (number.hpp). Private to the core.
 #include "forces/force.hpp"
+#include "number.hpp"
 #include "traj/forces/drag.hpp"
 #include "traj/result.hpp"
 
@@ -8,24 +10,90 @@ namespace traj {
 
 // C_D at Reynolds number re and Mach number mach (each model reads the one it depends on).
 double cd_at(const CdModel& model, double re, double mach);
-bool cd_is_constant(const CdModel& model);
 
-// Reynolds number Re = v L / nu. Guarded to stay finite for v -> 0.
-double reynolds(double speed, double length, double kinematic_viscosity);
+// Reynolds number Re = v L / nu.
+template <class T, class L>
+T reynolds(T speed, L length, T kinematic_viscosity) {
+  return speed * length / kinematic_viscosity;
+}
 
-// Drag on the air-relative velocity; derived constants fixed at construction.
-class DragForce {
+// What a DragForce computes: linear drag, a constant C_D, or C_D(Re) / C_D(Mach).
+enum class DragKind { linear, constant_cd, cd_of_flow };
+
+// Drag on the air-relative velocity: linear, or quadratic with a constant
+// C_D or a C_D(Re) / C_D(Mach) model. Derived constants fixed at
+// construction; T = Lanes holds kLanes trajectories of the same kind.
+template <class T>
+class DragForceT {
  public:
-  DragForce(const DragDef& def, double area, double diameter);
-  void apply(const ForceInputs& in, ForceSum& sum, Diagnostics* diag) const;
+  DragForceT() = default;
+  DragForceT(const LinearDrag& lin, double area, double diameter)
+      : kind_(Kind::linear), k_(lin.k), half_area_(0.5 * area), diameter_(diameter) {}
+  DragForceT(const QuadraticDrag& q, double area, double diameter)
+      : kind_(Kind::constant_cd), half_area_(0.5 * area), diameter_(diameter) {
+    if (const auto* c = std::get_if<ConstantCd>(&q.cd)) {
+      k_ = half_area_ * c->cd;
+    } else {
+      kind_ = Kind::cd_of_flow;
+      cd_.value = q.cd;
+    }
+  }
+
+  // Lane l takes one trajectory's drag (of the same kind: same_kind()).
+  void set_lane(int l, const DragForceT<double>& one)
+    requires kIsLanes<T>
+  {
+    kind_ = one.kind_;
+    k_.set(l, one.k_);
+    half_area_.set(l, one.half_area_);
+    diameter_.set(l, one.diameter_);
+    cd_.set_lane(l, one.cd_);
+  }
+  bool same_kind(const DragForceT<double>& other) const { return kind_ == other.kind_; }
+
+  using Lane = DragForceT<Lanes>;  // in SIMD lanes: this formula over Lanes
+
+  void apply(const ForceInputsT<T>& in, ForceSumT<T>& sum, Diagnostics* diag) const {
+    // Quadratic drag -1/2 rho |v| v A Cd: magnitude 1/2 rho v^2 A Cd against the relative velocity.
+    switch (kind_) {
+      case Kind::linear:
+        sum.drag -= k_ * in.v_rel;
+        return;
+      case Kind::constant_cd:
+        sum.drag -= (in.air.density * in.speed_rel * k_) * in.v_rel;
+        break;
+      case Kind::cd_of_flow: {
+        const T re = reynolds(in.speed_rel, diameter_, in.air.kinematic_viscosity());
+        const T mach = in.speed_rel / in.air.speed_of_sound;
+        const T cd = lanewise<T>([&](int l) { return cd_at(cd_.at(l), lane_of(re, l), lane_of(mach, l)); });
+        sum.drag -= (in.air.density * in.speed_rel * half_area_ * cd) * in.v_rel;
+        if constexpr (!kIsLanes<T>) {
+          if (diag) {
+            diag->reynolds = re;
+            diag->cd = cd;
+          }
+        }
+        return;
+      }
+    }
+    if constexpr (!kIsLanes<T>) {
+      if (diag) {
+        diag->reynolds = reynolds(in.speed_rel, diameter_, in.air.kinematic_viscosity());
+        diag->cd = k_ / half_area_;
+      }
+    }
+  }
 
  private:
-  enum class Kind { linear, constant_cd, cd_of_flow };  // cd_of_flow: C_D(Re) or C_D(Mach)
-  DragDef def_;
-  Kind kind_;
-  double k_ = 0.0;         // kg/s (linear) or 1/2 A Cd in m^2 (constant Cd)
-  double half_area_;       // m^2, A / 2
-  double diameter_;        // m
+  template <class>
+  friend class DragForceT;
+  using Kind = DragKind;
+  Kind kind_ = Kind::linear;
+  T k_ = 0.0;          // kg/s (linear) or 1/2 A Cd in m^2 (constant Cd)
+  T half_area_ = 0.0;  // m^2, A / 2
+  T diameter_ = 0.0;   // m
+  PerTrajectory<T, CdModel> cd_;  // C_D(Re) or C_D(Mach) (cd_of_flow)
 };
+using DragForce = DragForceT<double>;
 
 }  // namespace traj

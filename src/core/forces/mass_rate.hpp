@@ -10,6 +10,7 @@ namespace traj {
 struct MassRateForce {
   MassRateDef def;
   void apply(const ForceInputs& in, ForceSum& sum, Diagnostics* diag) const;
+  using Lane = ByLane<MassRateForce>;  // in SIMD lanes: lane by lane
 };
 
 }  // namespace traj

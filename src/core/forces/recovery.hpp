@@ -19,6 +19,7 @@ class RecoveryForce {
   // body: the body's own drag when a device replaces it (ramped out as that device inflates).
   RecoveryForce(std::vector<RecoveryDevice> devices, std::optional<DragForce> body);
   void apply(const ForceInputs& in, ForceSum& sum, Diagnostics* diag) const;
+  using Lane = ByLane<RecoveryForce>;  // in SIMD lanes: lane by lane
 
   const std::vector<RecoveryDevice>& devices() const { return devices_; }
   double deployed_at(std::size_t i) const { return at_[i]; }

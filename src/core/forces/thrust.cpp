@@ -53,13 +53,15 @@ ThrustCurve make_thrust_curve(std::vector<double> times, std::vector<double> thr
 }
 
 double burn_time(const Motor& m) {
-  if (const auto* cb = std::get_if<ConstantBurn>(&m)) return cb->burn_time;
-  return std::get<ThrustCurve>(m).burn_time();
+  return std::visit(Overloaded{[](const ConstantBurn& cb) { return cb.burn_time; },
+                               [](const ThrustCurve& c) { return c.burn_time(); }},
+                    m);
 }
 
 double total_impulse(const Motor& m) {
-  if (const auto* cb = std::get_if<ConstantBurn>(&m)) return cb->thrust() * cb->burn_time;
-  return std::get<ThrustCurve>(m).total_impulse();
+  return std::visit(Overloaded{[](const ConstantBurn& cb) { return cb.thrust() * cb.burn_time; },
+                               [](const ThrustCurve& c) { return c.total_impulse(); }},
+                    m);
 }
 
 std::vector<StageClock> stage_clock(const RocketDef& r) {
@@ -100,9 +102,11 @@ double burnout_mass(const RocketDef& r, double m0) {
 }
 
 double propellant_burned(const StageDef& s, double t) {
-  if (const auto* cb = std::get_if<ConstantBurn>(&s.motor)) return cb->burn_rate * std::clamp(t, 0.0, cb->burn_time);
-  const ThrustCurve& c = std::get<ThrustCurve>(s.motor);
-  return s.propellant_mass * (c.impulse_at(t) / c.total_impulse());
+  return std::visit(Overloaded{[t](const ConstantBurn& cb) { return cb.burn_rate * std::clamp(t, 0.0, cb.burn_time); },
+                               [&s, t](const ThrustCurve& c) {
+                                 return s.propellant_mass * (c.impulse_at(t) / c.total_impulse());
+                               }},
+                    s.motor);
 }
 
 double liftoff_time(const StageDef& first, double m0, double gravity, const Vec3& direction) {
@@ -114,7 +118,9 @@ double liftoff_time(const StageDef& first, double m0, double gravity, const Vec3
     const double t = (m0 - cb->thrust() / w_dir) / cb->burn_rate;
     return t < cb->burn_time ? t : kNever;
   }
-  const ThrustCurve& c = std::get<ThrustCurve>(first.motor);
+  const ThrustCurve* curve = std::get_if<ThrustCurve>(&first.motor);  // the only other motor
+  if (!curve) return kNever;
+  const ThrustCurve& c = *curve;
   const double tb = c.burn_time();
   auto excess = [&](double t) { return c.at(t, t == tb) - (m0 - propellant_burned(first, t)) * w_dir; };
   double ga = excess(0.0);
@@ -143,16 +149,17 @@ void ThrustForce::apply(const ForceInputs& in, ForceSum& sum, Diagnostics* diag)
     const bool burning = in.left ? k.ignition < in.t && in.t <= k.burnout : k.ignition <= in.t && in.t < k.burnout;
     if (!burning) continue;
     const StageDef& s = def_.stages[i];
-    if (const auto* cb = std::get_if<ConstantBurn>(&s.motor)) {
-      thrust = cb->thrust();
-      mass_rate = -cb->burn_rate;
-    } else {
-      const ThrustCurve& c = std::get<ThrustCurve>(s.motor);
-      // On the stage's own clock; its burnout exactly (t - ignition may round off it).
-      const double local = in.t == k.burnout ? c.burn_time() : in.t - k.ignition;
-      thrust = c.at(local, in.left);
-      mass_rate = -s.propellant_mass * thrust / c.total_impulse();
-    }
+    std::visit(Overloaded{[&](const ConstantBurn& cb) {
+                            thrust = cb.thrust();
+                            mass_rate = -cb.burn_rate;
+                          },
+                          [&](const ThrustCurve& c) {
+                            // On the stage's own clock; its burnout exactly (t - ignition may round off it).
+                            const double local = in.t == k.burnout ? c.burn_time() : in.t - k.ignition;
+                            thrust = c.at(local, in.left);
+                            mass_rate = -s.propellant_mass * thrust / c.total_impulse();
+                          }},
+               s.motor);
     break;
   }
   if (diag) diag->thrust = thrust;

@@ -26,6 +26,7 @@ class ThrustForce {
  public:
   ThrustForce(RocketDef def, const Vec3& direction);
   void apply(const ForceInputs& in, ForceSum& sum, Diagnostics* diag) const;
+  using Lane = ByLane<ThrustForce>;  // in SIMD lanes: lane by lane
   const RocketDef& def() const { return def_; }
   const std::vector<StageClock>& clock() const { return clock_; }
 
