@@ -2,55 +2,70 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
+#include <limits>
 
 #include "events.hpp"
-#include "forces/drag.hpp"
+#include "force_model.hpp"
 
 namespace traj {
 
 namespace {
 
 // The lowest speed at which excess(v) = drag - weight turns >= 0 (the one a
-// body falling from rest reaches), bracketed by a geometric scan upward from
-// `start`, a speed below which drag cannot balance the weight (1e-9 m/s when
-// nothing better is known). `fallback` is returned if none is found below 1e12 m/s.
+// body falling from rest reaches): a doubling scan upward from 1e-9 m/s finds
+// the first speed b where it holds, a scan in steps of 5 % from b/4 finds the
+// first bracket (the drag of a C_D(Re) law may fall with the speed, through
+// the drag crisis, within a factor 2 but not within 5 %), and Brent's method
+// the root in it, to 1e-13 relative. +infinity when drag never balances the
+// weight below 1e12 m/s (no air).
 template <class Excess>
-double lowest_root(Excess excess, double fallback, double start = 1e-9) {
-  if (!(start > 1e-9 && start < 1e12)) start = 1e-9;
-  double a = start, ga = excess(a);
-  if (ga >= 0.0) return a;
-  for (double b = a * 1.05; b < 1e12; b *= 1.05) {
-    const double gb = excess(b);
-    if (gb >= 0.0) return brent_root(excess, a, b, ga, gb, 1e-13 * b);
-    a = b;
-    ga = gb;
+double lowest_root(Excess excess) {
+  double b = 1e-9;
+  if (excess(b) >= 0.0) return b;
+  while (excess(b) < 0.0) {
+    b *= 2.0;
+    if (!(b < 1e12)) return std::numeric_limits<double>::infinity();
   }
-  return fallback;  // unreachable for finite inputs
+  double a = std::max(1e-9, b / 4.0), ga = excess(a);
+  if (ga >= 0.0) return a;
+  for (double c = a * 1.05;; c = std::min(c * 1.05, b)) {
+    const double gc = excess(c);
+    if (gc >= 0.0) return brent_root(excess, a, c, ga, gc, 1e-13 * c);
+    a = c;
+    ga = gc;
+  }
 }
 
 }  // namespace
 
 double terminal_velocity(const TerminalInput& in) {
+  // The upward force of the body's own drag model (force_model.hpp: the one
+  // the trajectory flies with) on a body falling straight down at v, in still air.
+  BodyDef body;
+  body.mass = in.mass;
+  body.area = in.area;
+  body.diameter = in.diameter;
+  const ForceModel model = body_drag_model(in.drag, body);
+  const auto drag = [&](double v) {
+    ForceInputs f{};
+    f.r = Vec3::Zero();
+    f.v = Vec3(0.0, -v, 0.0);
+    f.v_rel = f.v;
+    f.speed_rel = v;
+    f.mass = in.mass;
+    f.air = in.air;
+    ForceSum sum;
+    std::visit([&](const auto& m) { m.apply(f, sum, nullptr); }, model);
+    return sum.force.y() + in.drag.cd_scale * sum.drag.y();  // as the right-hand side sums them
+  };
   const double weight = in.mass * in.gravity;
-  const double scale = in.drag.cd_scale;  // the force model's: it multiplies every drag force
-  if (const auto* lin = std::get_if<LinearDrag>(&in.drag.model)) return weight / (lin->k * scale);
-  const double c = in.air.speed_of_sound;
-  if (const auto* sd = std::get_if<StandardDrag>(&in.drag.model)) {
-    // Deceleration rho v^2 C_D,std(M) pi / (8 BC) against g (per unit mass).
-    const double k = scale * in.air.density * std::numbers::pi / (8.0 * sd->bc);
-    auto excess = [&](double v) { return k * v * v * sd->cd.at_x(v / c) - in.gravity; };
-    // C_D,std never exceeds the table's largest value (the monotone cubic does not overshoot):
-    // below sqrt(g / (k C_D,max)) the drag is short of the weight, so the scan starts there.
-    const double cd_max = *std::max_element(sd->cd.cd.begin(), sd->cd.cd.end());
-    return lowest_root(excess, std::sqrt(in.gravity / (k * sd->cd.cd.back())), std::sqrt(in.gravity / (k * cd_max)));
-  }
-  const auto& cd = std::get<QuadraticDrag>(in.drag.model).cd;
-  const double q = 0.5 * in.air.density * in.area * scale;
-  if (cd_is_constant(cd)) return std::sqrt(weight / (q * cd_at(cd, 0.0, 0.0)));
-  const double nu = in.air.kinematic_viscosity();
-  auto excess = [&](double v) { return q * v * v * cd_at(cd, reynolds(v, in.diameter, nu), v / c) - weight; };
-  return lowest_root(excess, std::sqrt(weight / (q * cd_at(cd, 1e300, 1e300))));
+  // A force that is a power law of the speed (linear drag: F(2v) = 2 F(v);
+  // a constant C_D: F(2v) = 4 F(v), exactly, as doubling is) balances the
+  // weight in closed form; any other (C_D of Re or Mach) at the lowest root.
+  const double f1 = drag(1.0), f2 = drag(2.0);
+  if (f2 == 2.0 * f1) return weight / f1;
+  if (f2 == 4.0 * f1) return std::sqrt(weight / f1);
+  return lowest_root([&](double v) { return drag(v) - weight; });
 }
 
 }  // namespace traj
