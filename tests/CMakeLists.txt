@@ -42,6 +42,10 @@ target_link_libraries(traj_unit_tests PRIVATE nlohmann_json::nlohmann_json)
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DTRAJ_SOURCE_DIR=${PROJECT_SOURCE_DIR}
                                -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.cmake)
 set_tests_properties(layering PROPERTIES TIMEOUT 60)
+add_test(NAME compile.unhandled_model COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
+                               -DTRAJ_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/compile
+                               -P ${CMAKE_CURRENT_SOURCE_DIR}/compile/check_unhandled.cmake)
+set_tests_properties(compile.unhandled_model PROPERTIES TIMEOUT 300)
 
 # Every shipped scenario runs through the executable (CLI11's examples pattern).
 file(GLOB TRAJ_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.json)

@@ -9,6 +9,8 @@
 #   io     src/io/** (with src/io/include): no CLI/, no core-private header
 #   io public headers src/io/include/**: no nlohmann/ or fmt/ (private dependencies of traj_io)
 #   cli    src/cli/**: no core-private header
+#   models the core has no std::get<> (its variants are visited), and no file
+#          of src/ or include/ outside the force files names a model's constants
 # A core-private header is a file under src/core, named relative to src/core
 # ("force_model.hpp", "integrators/dopri5.hpp") or by a relative path that
 # lands there; a name that resolves first in the including file's own layer
@@ -139,10 +141,47 @@ foreach(f IN LISTS cli_files)
   endforeach()
 endforeach()
 
+
+# --- one model, one place ----------------------------------------------------------
+# The core visits its model variants (std::visit with an overload set, or
+# std::get_if where one alternative is asked for), so that a new alternative
+# fails to compile where it is not handled; std::get<> would throw at run
+# time instead. And a model's constants (the spin models' fits) are written
+# in its force file only (src/core/forces; include/traj/forces names them in
+# comments): a second copy elsewhere in src/ is a violation.
+set(model_constants "2\\.333" "0\\.583" "1\\.2031" "1\\.1490" "0\\.9287" "0\\.8259" "0\\.3008" "0\\.0292"
+                    "0\\.1304" "0\\.0504")
+sources_of(all_src "${root}/src" "${root}/include")
+foreach(f IN LISTS all_src)
+  file(RELATIVE_PATH rel "${root}" "${f}")
+  starts_with("${rel}" "src/core/" in_core)
+  starts_with("${rel}" "include/traj/" in_public_core)
+  if(in_core OR in_public_core)
+    file(STRINGS "${f}" gets REGEX "std::get<")
+    if(gets)
+      message("layering: ${rel}: std::get<> on a variant in the core (visit it, or std::get_if)")
+      math(EXPR violations "${violations} + 1")
+    endif()
+  endif()
+  starts_with("${rel}" "src/core/forces/" in_forces)
+  starts_with("${rel}" "include/traj/forces/" in_force_defs)
+  if(in_forces OR in_force_defs)
+    continue()
+  endif()
+  foreach(c IN LISTS model_constants)
+    file(STRINGS "${f}" hits REGEX "(^|[^0-9.])${c}([^0-9]|$)")
+    if(hits)
+      string(REPLACE "\\" "" shown "${c}")
+      message("layering: ${rel}: names a force model's constant (${shown}) outside src/core/forces")
+      math(EXPR violations "${violations} + 1")
+    endif()
+  endforeach()
+endforeach()
+
 if(checked LESS 50)
   message(FATAL_ERROR "layering: only ${checked} files found under ${root}: wrong TRAJ_SOURCE_DIR?")
 endif()
 if(violations GREATER 0)
-  message(FATAL_ERROR "layering: ${violations} include(s) cross a layer boundary (${checked} files checked)")
+  message(FATAL_ERROR "layering: ${violations} violation(s): includes across a layer boundary, std::get<> or model constants (${checked} files checked)")
 endif()
 message("layering: ${checked} files, every include within its layer")
