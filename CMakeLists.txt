@@ -16,8 +16,8 @@ option(TRAJ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(TRAJ_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; implies ASan+UBSan)" OFF)
 # How the traj executable links its runtime (docs/development.md "Benchmarks"): "static"
 # (static-pie, no shared libraries: the fastest start-up), "static-runtime" (libstdc++ and
-# libgcc static, glibc shared) or "dynamic". fmt is always compiled in (its
-# header-only form), since Debian ships no static libfmt.
+# libgcc static, glibc shared) or "dynamic". fmt is always compiled in (traj_fmt below),
+# since Debian ships no static libfmt.
 set(TRAJ_LINK static CACHE STRING "Link of the traj executable: static, static-runtime or dynamic")
 set_property(CACHE TRAJ_LINK PROPERTY STRINGS static static-runtime dynamic)
 
@@ -32,7 +32,6 @@ traj_require(Eigen3 libeigen3-dev 3.3 NO_MODULE)
 traj_require(fmt libfmt-dev)
 traj_require(nlohmann_json nlohmann-json3-dev 3.10)
 traj_require(CLI11 libcli11-dev)
-set(TRAJ_FMT fmt::fmt-header-only)
 
 function(traj_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
@@ -75,6 +74,17 @@ endif()
 #   src/io/include/     traj_io's public headers (traj/io/*.hpp)
 #   src/io/             traj_io's private headers
 
+# --- fmt, compiled once: src/fmt/format.cpp holds fmt's implementation (Debian's
+# fmt/format-inl.h), and every other file includes only its declarations. Debian
+# ships no static libfmt, and header-only mode compiled the implementation again
+# in each of ~35 files (4-5 s each). Whatever uses fmt links traj::fmt (never
+# fmt::fmt, the shared library, nor fmt::fmt-header-only), so each binary holds
+# exactly one copy, and the static traj stays static.
+add_library(traj_fmt STATIC src/fmt/format.cpp)
+add_library(traj::fmt ALIAS traj_fmt)
+target_include_directories(traj_fmt SYSTEM PUBLIC $<TARGET_PROPERTY:fmt::fmt,INTERFACE_INCLUDE_DIRECTORIES>)
+traj_warnings(traj_fmt)
+
 # --- core: physics, numerics, closed forms. No JSON, no CLI, no fmt. -------
 file(GLOB_RECURSE TRAJ_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
 add_library(traj_core STATIC ${TRAJ_CORE_SOURCES})
@@ -110,7 +120,7 @@ file(GLOB_RECURSE TRAJ_IO_SOURCES CONFIGURE_DEPENDS src/io/*.cpp)
 add_library(traj_io STATIC ${TRAJ_IO_SOURCES})
 add_library(traj::io ALIAS traj_io)
 target_include_directories(traj_io PUBLIC src/io/include PRIVATE src/io "${PROJECT_BINARY_DIR}/generated")
-target_link_libraries(traj_io PUBLIC traj::core PRIVATE ${TRAJ_FMT} nlohmann_json::nlohmann_json)
+target_link_libraries(traj_io PUBLIC traj::core PRIVATE traj::fmt nlohmann_json::nlohmann_json)
 traj_warnings(traj_io)
 
 # --- the traj executable. The only CLI11 user. ------------------------------
@@ -118,7 +128,7 @@ file(GLOB TRAJ_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(traj ${TRAJ_CLI_SOURCES})
 target_include_directories(traj PRIVATE src/cli)
 find_package(Threads REQUIRED)
-target_link_libraries(traj PRIVATE traj::io ${TRAJ_FMT} CLI11::CLI11 Threads::Threads)
+target_link_libraries(traj PRIVATE traj::io traj::fmt CLI11::CLI11 Threads::Threads)
 if(TRAJ_SANITIZE OR TRAJ_FUZZ OR TRAJ_LINK STREQUAL "dynamic")
   # the sanitizers' runtimes need the shared libraries
 elseif(TRAJ_LINK STREQUAL "static")

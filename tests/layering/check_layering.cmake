@@ -9,6 +9,9 @@
 #   io     src/io/** (with src/io/include): no CLI/, no core-private header
 #   io public headers src/io/include/**: no nlohmann/ or fmt/ (private dependencies of traj_io)
 #   cli    src/cli/**: no core-private header
+#   fmt    src/** and tests/**: fmt/format-inl.h only in src/fmt/format.cpp, and no
+#          FMT_HEADER_ONLY; the CMake files link fmt only through traj::fmt (one copy of fmt's
+#          implementation in each binary)
 # A core-private header is a file under src/core, named relative to src/core
 # ("force_model.hpp", "integrators/dopri5.hpp") or by a relative path that
 # lands there; a name that resolves first in the including file's own layer
@@ -38,6 +41,14 @@ endfunction()
 function(violation file target why)
   file(RELATIVE_PATH rel "${root}" "${file}")
   message("layering: ${rel} includes \"${target}\": ${why}")
+  math(EXPR n "${violations} + 1")
+  set(violations ${n} PARENT_SCOPE)
+endfunction()
+
+# A violation that is not an #include: `what` says what the file does.
+function(violation_in file what why)
+  file(RELATIVE_PATH rel "${root}" "${file}")
+  message("layering: ${rel} ${what}: ${why}")
   math(EXPR n "${violations} + 1")
   set(violations ${n} PARENT_SCOPE)
 endfunction()
@@ -135,6 +146,34 @@ foreach(f IN LISTS cli_files)
     is_core_private("${f}" "${t}" "${root}/src/cli;${io_root};${root}/include" private)
     if(private)
       violation("${f}" "${t}" "a core-private header (src/core) outside the core")
+    endif()
+  endforeach()
+endforeach()
+
+# --- fmt: its implementation compiled once (src/fmt/format.cpp, the library traj_fmt) ------
+sources_of(all_files "${root}/src" "${root}/include" "${root}/tests" "${root}/bench" "${root}/fuzz")
+foreach(f IN LISTS all_files)
+  include_targets("${f}" targets)
+  if("fmt/format-inl.h" IN_LIST targets AND NOT f STREQUAL "${root}/src/fmt/format.cpp")
+    violation("${f}" "fmt/format-inl.h" "fmt's implementation is compiled once, in src/fmt/format.cpp")
+  endif()
+  file(STRINGS "${f}" defines REGEX "^[ \t]*#[ \t]*define[ \t]+FMT_HEADER_ONLY")
+  if(defines)
+    violation_in("${f}" "defines FMT_HEADER_ONLY" "header-only fmt compiles its implementation again (link traj::fmt)")
+  endif()
+endforeach()
+file(GLOB_RECURSE cmake_files "${root}/CMakeLists.txt" "${root}/*/CMakeLists.txt" "${root}/cmake/*.cmake")
+foreach(f IN LISTS cmake_files)
+  starts_with("${f}" "${root}/build" in_build)
+  if(in_build)
+    continue()
+  endif()
+  file(STRINGS "${f}" lines REGEX "fmt::fmt|FMT_HEADER_ONLY")
+  foreach(line IN LISTS lines)
+    string(REGEX REPLACE "\\$<TARGET_PROPERTY:fmt::fmt,INTERFACE_INCLUDE_DIRECTORIES>" "" rest "${line}")
+    string(REGEX REPLACE "#.*$" "" rest "${rest}")
+    if(rest MATCHES "fmt::fmt|FMT_HEADER_ONLY")
+      violation_in("${f}" "names fmt::fmt" "link traj::fmt, the one compiled copy of fmt (not the shared or header-only fmt)")
     endif()
   endforeach()
 endforeach()
