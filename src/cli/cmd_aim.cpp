@@ -225,7 +225,7 @@ int run(const AimCliOptions& o) {
 
 }  // namespace
 
-Action setup_aim(CLI::App& app) {
+Action setup_aim(Command& app) {
   auto* sub = app.add_subcommand("aim", "Firing solution: the elevation (or speed) that hits a target point");
   auto opt = std::make_shared<AimCliOptions>();
   opt->input.add_options(*sub);

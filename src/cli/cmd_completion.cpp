@@ -77,30 +77,31 @@ ValueKind kind_of(const std::string& type, const std::vector<std::string>& words
   return ValueKind::none;
 }
 
-std::vector<CommandInfo> commands_of(const CLI::App& app) {
+std::vector<CommandInfo> commands_of(const Command& app) {
   std::vector<CommandInfo> out;
-  for (const CLI::App* sub : app.get_subcommands([](const CLI::App* s) { return !s->get_group().empty(); })) {
+  for (const Command* sub : app.subcommands()) {
+    if (sub->group_name().empty()) continue;  // hidden
     CommandInfo c;
-    c.name = sub->get_name();
-    c.description = first_clause(sub->get_description());
-    for (const CLI::Option* o : sub->get_options()) {
-      if (o->get_group().empty()) continue;  // hidden
-      const std::string full = o->get_type_name();
+    c.name = sub->name();
+    c.description = first_clause(sub->description());
+    for (const OptionSpec& o : sub->options()) {
+      if (o.group.empty()) continue;  // hidden
+      const std::string& full = o.type_name;
       const std::string type = full.substr(0, full.find(':'));
       const std::vector<std::string> words = validator_words(full);
-      if (o->get_positional()) {
+      if (o.positional) {
         c.positional = true;
         c.positional_type = type;
         c.positional_kind = kind_of(type, words) == ValueKind::subcommand ? ValueKind::subcommand : ValueKind::file;
         continue;
       }
       OptionInfo i;
-      for (const std::string& s : o->get_snames()) i.names.push_back("-" + s);
-      for (const std::string& l : o->get_lnames()) i.names.push_back("--" + l);
-      i.description = first_clause(o->get_description());
+      for (const std::string& s : o.short_names) i.names.push_back("-" + s);
+      for (const std::string& l : o.long_names) i.names.push_back("--" + l);
+      i.description = first_clause(o.description);
       i.type = type;
-      i.takes_value = o->get_expected_max() > 0;
-      i.repeatable = o->get_expected_max() > 1;
+      i.takes_value = o.expected_max > 0;
+      i.repeatable = o.expected_max > 1;
       i.kind = i.takes_value ? kind_of(type, words) : ValueKind::none;
       i.words = words;
       c.options.push_back(std::move(i));
@@ -287,16 +288,16 @@ std::string zsh_script(const std::vector<CommandInfo>& commands, const Keys& key
   for (const CommandInfo& c : commands) {
     s += fmt::format("    ({})\n      _arguments -S \\\n", c.name);
     for (const OptionInfo& o : c.options) {
-      const std::string group = o.names.size() > 1 && !o.repeatable ? "(" + join(o.names) + ")" : "";
+      const std::string group = o.names.size() > 1 && !o.repeatable ? fmt::format("({})", join(o.names)) : "";
       std::string value;
       if (o.takes_value) {
         std::string action;
         switch (o.kind) {
-          case ValueKind::words: action = "(" + join(o.words) + ")"; break;
+          case ValueKind::words: action = fmt::format("({})", join(o.words)); break;
           case ValueKind::file: action = "_files"; break;
           case ValueKind::set_keys: action = "_traj_set"; break;
           case ValueKind::vary_keys: action = "_traj_vary"; break;
-          case ValueKind::subcommand: action = "(" + join(names) + ")"; break;
+          case ValueKind::subcommand: action = fmt::format("({})", join(names)); break;
           case ValueKind::none: action = " "; break;
         }
         value = fmt::format(":{}:{}", zsh_text(o.type.empty() ? "VALUE" : o.type), action);
@@ -321,7 +322,7 @@ std::string zsh_script(const std::vector<CommandInfo>& commands, const Keys& key
 
 }  // namespace
 
-Action setup_completion(CLI::App& app) {
+Action setup_completion(Command& app) {
   auto* sub = app.add_subcommand("completion", "Print the shell completion script: traj completion bash|zsh");
   sub->group("");  // hidden: the scripts are installed (share/bash-completion, share/zsh)
   auto shell = std::make_shared<std::string>();

@@ -376,7 +376,7 @@ int run(const McOptions& o) {
 
 }  // namespace
 
-Action setup_montecarlo(CLI::App& app) {
+Action setup_montecarlo(Command& app) {
   auto* sub = app.add_subcommand("montecarlo", "Dispersion statistics under uncertain inputs (normal, uniform)");
   auto opt = std::make_shared<McOptions>();
   opt->input.add_options(*sub);

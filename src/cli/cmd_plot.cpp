@@ -136,7 +136,7 @@ int run(const PlotOptions& o) {
 }
 }  // namespace
 
-Action setup_plot(CLI::App& app) {
+Action setup_plot(Command& app) {
   auto* sub = app.add_subcommand("plot", "Draw the trajectories as one SVG picture (one curve per scenario)");
   auto opt = std::make_shared<PlotOptions>();
   opt->input.add_options(*sub);

@@ -64,7 +64,7 @@ int run(const RunOptions& o) {
 }
 }  // namespace
 
-Action setup_run(CLI::App& app) {
+Action setup_run(Command& app) {
   auto* sub = app.add_subcommand("run", "Write the sampled trajectory (CSV, or JSON with the summary)");
   auto opt = std::make_shared<RunOptions>();
   opt->input.add_options(*sub);

@@ -10,7 +10,7 @@
 
 namespace traj::cli {
 
-Action setup_schema(CLI::App& app) {
+Action setup_schema(Command& app) {
   auto* sub = app.add_subcommand(
       "schema", "Print the JSON Schema (draft 2020-12) of a scenario: point an editor or a validator at it");
   auto output = std::make_shared<std::string>();

@@ -212,7 +212,7 @@ int run(const SummaryOptions& o) {
 }
 }  // namespace
 
-Action setup_summary(CLI::App& app) {
+Action setup_summary(Command& app) {
   auto* sub = app.add_subcommand("summary", "Write one summary per scenario (JSON Lines, or CSV rows)");
   auto opt = std::make_shared<SummaryOptions>();
   opt->input.add_options(*sub);

@@ -101,7 +101,7 @@ int run(const SweepOptions& o) {
 
 }  // namespace
 
-Action setup_sweep(CLI::App& app) {
+Action setup_sweep(Command& app) {
   auto* sub = app.add_subcommand("sweep", "Summaries over a grid of varied scenario values (CSV, or JSON Lines)");
   auto opt = std::make_shared<SweepOptions>();
   opt->input.add_options(*sub);

@@ -88,7 +88,7 @@ int run(const TableOptions& o) {
 
 }  // namespace
 
-Action setup_table(CLI::App& app) {
+Action setup_table(Command& app) {
   auto* sub = app.add_subcommand("table", "Write a range table: a row at each multiple of a distance downrange");
   auto opt = std::make_shared<TableOptions>();
   opt->input.add_options(*sub);

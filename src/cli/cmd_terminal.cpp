@@ -97,7 +97,7 @@ int run(const TerminalOptions& o) {
 }
 }  // namespace
 
-Action setup_terminal(CLI::App& app) {
+Action setup_terminal(Command& app) {
   auto* sub = app.add_subcommand("terminal", "Terminal velocity of a falling body: sqrt(2 m g / (Cd rho A)) or m g / k");
   auto opt = std::make_shared<TerminalOptions>();
   sub->add_option("--units", opt->units, "si or english: the system of bare numbers and of the output")

@@ -2,22 +2,22 @@
 // One file per subcommand: each registers its options and returns its action.
 #include <functional>
 
-#include <CLI/CLI.hpp>
+#include "command_line.hpp"
 
 namespace traj::cli {
 
 using Action = std::function<int()>;
 
-Action setup_run(CLI::App& app);
-Action setup_summary(CLI::App& app);
-Action setup_terminal(CLI::App& app);
-Action setup_plot(CLI::App& app);
-Action setup_sweep(CLI::App& app);
-Action setup_aim(CLI::App& app);
-Action setup_montecarlo(CLI::App& app);
-Action setup_table(CLI::App& app);
-Action setup_schema(CLI::App& app);
+Action setup_run(Command& app);
+Action setup_summary(Command& app);
+Action setup_terminal(Command& app);
+Action setup_plot(Command& app);
+Action setup_sweep(Command& app);
+Action setup_aim(Command& app);
+Action setup_montecarlo(Command& app);
+Action setup_table(Command& app);
+Action setup_schema(Command& app);
 // Hidden: the shell completion script, generated from `app` (all its subcommands).
-Action setup_completion(CLI::App& app);
+Action setup_completion(Command& app);
 
 }  // namespace traj::cli

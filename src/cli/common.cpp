@@ -17,23 +17,23 @@
 
 namespace traj::cli {
 
-void ScenarioInput::add_options(CLI::App& app) {
+void ScenarioInput::add_options(Command& app) {
   app.add_option("scenarios", files, "Scenario files (JSON object, array or JSON Lines); '-' reads stdin, as does no file when stdin is not a terminal");
   app.add_option("--set", sets, "Override a scenario value: key.path=value (repeatable)")->type_name("KEY=VALUE")
       ->allow_extra_args(false);  // one value per --set, so in "--set k=v -" the "-" stays positional
   // The names map to the enum; nothing else is accepted (CheckedTransformer would also take "0", "1", "2").
   static const std::pair<const char*, SolverChoice> kNames[] = {
       {"auto", SolverChoice::automatic}, {"analytic", SolverChoice::analytic}, {"numeric", SolverChoice::numeric}};
-  const CLI::Validator names = one_of({"auto", "analytic", "numeric"});
-  CLI::Validator to_enum(
+  const Check names = one_of({"auto", "analytic", "numeric"});
+  Check to_enum{
       [names](std::string& text) -> std::string {
-        if (std::string why = names(text); !why.empty()) return why;
+        if (std::string why = names.test(text); !why.empty()) return why;
         for (const auto& [name, value] : kNames) {
           if (text == name) text = std::to_string(static_cast<int>(value));
         }
         return {};
       },
-      names.get_description());
+      names.description};
   app.add_option("--solver", solver, "auto (closed form when it applies), analytic or numeric")->transform(to_enum);
 }
 
@@ -228,7 +228,7 @@ Shard parse_shard(const std::string& text) {
   return s;
 }
 
-void add_shard_option(CLI::App& app, std::string& shard, const char* items) {
+void add_shard_option(Command& app, std::string& shard, const char* items) {
   app.add_option("--shard", shard,
                  fmt::format("K/M: only the K-th of M contiguous blocks of the {} (CSV header in shard 0 only), "
                              "so the shards' outputs concatenated in K order are the whole run's; auto: K and M "

@@ -6,8 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
+#include "command_line.hpp"
 #include "traj/io/scenario.hpp"
 #include "traj/solve.hpp"
 
@@ -61,7 +60,7 @@ struct Shard {
   std::string text() const;  // "K/M"
 };
 Shard parse_shard(const std::string& text);
-void add_shard_option(CLI::App& app, std::string& shard, const char* items);
+void add_shard_option(Command& app, std::string& shard, const char* items);
 
 // --solver: which solver answers. On the command line: auto, analytic, numeric.
 enum class SolverChoice {
@@ -76,7 +75,7 @@ struct ScenarioInput {
   std::vector<std::string> sets;
   SolverChoice solver = SolverChoice::automatic;
 
-  void add_options(CLI::App& app);
+  void add_options(Command& app);
   // The files to read: those given; with none (and no --set) "-" when stdin is not a
   // terminal, as if '-' were given. Throws InputError ("no scenario: ...") when there is
   // nothing to read: no file, no --set, and stdin a terminal or empty.

@@ -17,12 +17,12 @@
 #include "traj/io/error.hpp"
 
 namespace {
-struct Command {
+struct Subcommand {
   const char* name;
-  traj::cli::Action (*setup)(CLI::App&);
+  traj::cli::Action (*setup)(traj::cli::Command&);
   bool needs_all = false;  // works on the other subcommands' definitions
 };
-constexpr Command kCommands[] = {{"run", traj::cli::setup_run},     {"summary", traj::cli::setup_summary},
+constexpr Subcommand kCommands[] = {{"run", traj::cli::setup_run},     {"summary", traj::cli::setup_summary},
                                  {"terminal", traj::cli::setup_terminal}, {"plot", traj::cli::setup_plot},
                                  {"sweep", traj::cli::setup_sweep}, {"aim", traj::cli::setup_aim},
                                  {"montecarlo", traj::cli::setup_montecarlo}, {"table", traj::cli::setup_table},
@@ -34,7 +34,7 @@ constexpr Command kCommands[] = {{"run", traj::cli::setup_run},     {"summary", 
 int main(int argc, char** argv) {
   using namespace traj::cli;
   install_signal_cleanup();
-  CLI::App app{"traj: projectile trajectory calculator (closed forms, drag, spin, rockets)", "traj"};
+  Command app{"traj: projectile trajectory calculator (closed forms, drag, spin, rockets)", "traj"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "traj 0.1.0");
   // Start-up: when argv[1] names a subcommand (other than help), only its
@@ -42,12 +42,12 @@ int main(int argc, char** argv) {
   // taken. Otherwise (--help, --version, help, completion, manpage, a typo)
   // all of them are, for the help text, the completion script, the man page
   // and the "did you mean".
-  const Command* invoked = nullptr;
-  for (const Command& c : kCommands) {
+  const Subcommand* invoked = nullptr;
+  for (const Subcommand& c : kCommands) {
     if (argc > 1 && std::strcmp(argv[1], c.name) == 0 && !c.needs_all) invoked = &c;
   }
   std::vector<Action> actions;
-  for (const Command& c : kCommands) {
+  for (const Subcommand& c : kCommands) {
     if (!invoked || invoked == &c) actions.push_back(c.setup(app));
   }
   add_help_footers(app);

@@ -1,6 +1,8 @@
 #include "manual.hpp"
 
+#include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <system_error>
 #include <vector>
@@ -81,7 +83,7 @@ constexpr ExitStatus kExitStatuses[] = {
     {kNoSolution, "aim found no solution, or a trajectory never reached the target plane."},
 };
 
-bool listed(const CLI::App* sub) { return !sub->get_group().empty(); }  // `manpage` has no group
+bool listed(const Command* sub) { return !sub->group_name().empty(); }  // `manpage` has no group
 
 constexpr const char* kExamplesPath = TRAJ_EXAMPLES_DOCDIR;
 
@@ -130,15 +132,13 @@ std::string roff(std::string_view text) {
 std::string bold(std::string_view t) { return "\\fB" + roff(t) + "\\fR"; }
 std::string italic(std::string_view t) { return "\\fI" + roff(t) + "\\fR"; }
 
-bool repeats(const CLI::Option* o) { return o->get_expected_max() >= CLI::detail::expected_max_vector_size; }
-
 // "\fB\-j\fR, \fB\-\-jobs\fR \fIUINT\fR" or "\fIscenarios\fR ...".
-std::string option_tag(const CLI::Option* o) {
+std::string option_tag(const OptionSpec& o) {
   std::string tag;
-  if (o->get_positional()) {
-    tag = italic(o->get_name(true, false));
+  if (o.positional) {
+    tag = italic(o.positional_name);
   } else {
-    const std::string names = o->get_name(false, true);
+    const std::string& names = o.all_names;
     std::size_t start = 0;
     while (start <= names.size()) {
       const std::size_t comma = std::min(names.find(',', start), names.size());
@@ -146,41 +146,46 @@ std::string option_tag(const CLI::Option* o) {
       tag += bold(names.substr(start, comma - start));
       start = comma + 1;
     }
-    if (o->get_type_size() != 0 && !o->get_type_name().empty()) tag += " " + italic(o->get_type_name());
+    if (o.type_size != 0 && !o.type_name.empty()) tag += fmt::format(" {}", italic(o.type_name));
   }
-  if (repeats(o)) tag += " ...";
+  if (o.repeats) tag += " ...";
   return tag;
 }
 
-std::string option_text(const CLI::Option* o) {
+std::string option_text(const OptionSpec& o) {
   std::vector<std::string> notes;
-  if (o->get_required()) notes.push_back("required");
-  for (const CLI::Option* x : o->get_excludes()) notes.push_back("not with " + x->get_name());
-  for (const CLI::Option* x : o->get_needs()) notes.push_back("needs " + x->get_name());
-  std::string text = o->get_description();
+  if (o.required) notes.push_back("required");
+  for (const std::string& x : o.excludes) notes.push_back("not with " + x);
+  for (const std::string& x : o.needs) notes.push_back("needs " + x);
+  std::string text = o.description;
   for (std::size_t i = 0; i < notes.size(); ++i) text += (i == 0 ? " (" : "; ") + notes[i];
   if (!notes.empty()) text += ")";
   return roff(text);
 }
 
-std::string synopsis(const CLI::App& sub) {
-  std::string s = bold("traj") + " " + bold(sub.get_name());
-  if (!sub.get_options([](const CLI::Option* o) { return !o->get_positional(); }).empty()) s += " [" + italic("OPTIONS") + "]";
-  for (const CLI::Option* p : sub.get_options([](const CLI::Option* o) { return o->get_positional(); })) {
-    const std::string arg = italic(p->get_name(true, false)) + (repeats(p) ? " ..." : "");
-    s += p->get_required() ? " " + arg : " [" + arg + "]";
+std::string synopsis(const Command& sub) {
+  const std::vector<OptionSpec> options = sub.options();
+  std::string s = bold("traj") + " " + bold(sub.name());
+  if (std::any_of(options.begin(), options.end(), [](const OptionSpec& o) { return !o.positional; })) {
+    s += " [" + italic("OPTIONS") + "]";
+  }
+  for (const OptionSpec& p : options) {
+    if (!p.positional) continue;
+    const std::string arg = italic(p.positional_name) + (p.repeats ? " ..." : "");
+    s += p.required ? " " + arg : " [" + arg + "]";
   }
   return s;
 }
 
-std::string manpage(const CLI::App& app, const std::string& version) {
-  const std::vector<const CLI::App*> subs = app.get_subcommands([](const CLI::App* s) { return listed(s); });
+std::string manpage(const Command& app, const std::string& version) {
+  std::vector<const Command*> subs = app.subcommands();
+  std::erase_if(subs, [](const Command* s) { return !listed(s); });
   std::string m;
   m += ".\\\" traj(1), written by `traj manpage` from traj's command-line definitions: do not edit.\n";
   m += fmt::format(".TH TRAJ 1 \"\" \"{}\" \"User Commands\"\n", roff(version));
   m += ".SH NAME\ntraj \\- projectile trajectory calculator (closed forms, drag, spin, rockets)\n";
   m += ".SH SYNOPSIS\n";
-  for (const CLI::App* s : subs) m += ".br\n" + synopsis(*s) + "\n";
+  for (const Command* s : subs) m += ".br\n" + synopsis(*s) + "\n";
   m += ".br\n" + bold("traj") + " " + bold("--version") + "\n";
   m += ".SH DESCRIPTION\n";
   m += "traj computes the flight of a projectile from a scenario: a JSON object giving its body, launch, drag, "
@@ -191,15 +196,15 @@ std::string manpage(const CLI::App& app, const std::string& version) {
        "\"english\"\\fR); any value may carry its unit: \\fB\"2650 ft/s\"\\fR, \\fB\"168 gr\"\\fR, \\fB\"100 yd\"\\fR. "
        "The scenario format is described in README.md beside the examples.\n";
   m += ".SH COMMANDS\n";
-  for (const CLI::App* s : subs) {
-    m += ".SS " + bold("traj " + s->get_name()) + "\n";
-    m += roff(s->get_description()) + "\n";
-    for (const CLI::Option* o : s->get_options()) {
+  for (const Command* s : subs) {
+    m += ".SS " + bold("traj " + s->name()) + "\n";
+    m += roff(s->description()) + "\n";
+    for (const OptionSpec& o : s->options()) {
       m += ".TP\n" + option_tag(o) + "\n" + option_text(o) + "\n";
     }
   }
   m += ".SS " + bold("traj") + " itself\n";
-  for (const CLI::Option* o : app.get_options()) m += ".TP\n" + option_tag(o) + "\n" + option_text(o) + "\n";
+  for (const OptionSpec& o : app.options()) m += ".TP\n" + option_tag(o) + "\n" + option_text(o) + "\n";
   m += ".SH EXIT STATUS\n";
   for (const ExitStatus& e : kExitStatuses) m += fmt::format(".TP\n.B {}\n{}\n", e.code, roff(e.meaning));
   m += ".SH EXAMPLES\n";
@@ -225,12 +230,14 @@ std::string manpage(const CLI::App& app, const std::string& version) {
 std::span<const Example> examples() { return kExamples; }
 std::span<const ExitStatus> exit_statuses() { return kExitStatuses; }
 
-void add_help_footers(CLI::App& app) {
-  for (CLI::App* s : app.get_subcommands([](const CLI::App* s) { return listed(s); })) {
-    std::string lines = examples_of(s->get_name());
+void add_help_footers(Command& app) {
+  for (Command* s : app.subcommands()) {
+    if (!listed(s)) continue;
+    std::string lines = examples_of(s->name());
     if (lines.empty()) continue;
     s->footer(std::move(lines));
-    s->footer([]() { return "Examples (" + examples_dir() + "):"; });  // only when the help is printed
+    // Only when the help is printed:
+    s->footer(std::function<std::string()>([]() { return "Examples (" + examples_dir() + "):"; }));
   }
   std::string codes = "Exit status:\n";
   for (const ExitStatus& e : kExitStatuses) codes += fmt::format("  {}  {}\n", e.code, e.meaning);
@@ -238,7 +245,7 @@ void add_help_footers(CLI::App& app) {
   app.footer(codes);
 }
 
-Action setup_manpage(CLI::App& app) {
+Action setup_manpage(Command& app) {
   auto* sub = app.add_subcommand("manpage", "Write the manual page traj(1) (roff)");
   sub->group("");  // hidden: not in the help, not a "did you mean"
   struct Options {

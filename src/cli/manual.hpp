@@ -6,8 +6,6 @@
 // subcommand's footer) and exit codes (the top level's footer).
 #include <span>
 
-#include <CLI/CLI.hpp>
-
 #include "commands.hpp"
 
 namespace traj::cli {
@@ -29,10 +27,10 @@ struct ExitStatus {
 std::span<const ExitStatus> exit_statuses();
 
 // The help footers: each subcommand of `app` its examples, `app` the exit codes.
-void add_help_footers(CLI::App& app);
+void add_help_footers(Command& app);
 
 // `traj manpage [-o FILE] [--examples]`: the roff of traj(1), or (--examples) the
 // example command lines, one a line. Not listed by the help.
-Action setup_manpage(CLI::App& app);
+Action setup_manpage(Command& app);
 
 }  // namespace traj::cli

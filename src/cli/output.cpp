@@ -206,7 +206,7 @@ void write_output(const std::string& path, std::string_view data) {
   out.commit();
 }
 
-CLI::Option* add_output_option(CLI::App& app, std::string& path, const std::string& what, const std::string& name) {
+Option* add_output_option(Command& app, std::string& path, const std::string& what, const std::string& name) {
   return app
       .add_option(name, path,
                   what + " to FILE ('-': stdout). A regular file is replaced atomically (a temporary beside it, "

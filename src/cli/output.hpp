@@ -28,8 +28,7 @@
 #include <string>
 #include <string_view>
 
-#include <CLI/CLI.hpp>
-
+#include "command_line.hpp"
 #include "signals.hpp"
 
 namespace traj::cli {
@@ -65,7 +64,7 @@ void write_output(const std::string& path, std::string_view data);
 // Registers an output option the same way for every subcommand (-o,--output
 // unless `name` says otherwise); `what` starts the help text ("Write the
 // statistics"), which goes on to say how FILE is written.
-CLI::Option* add_output_option(CLI::App& app, std::string& path, const std::string& what,
-                               const std::string& name = "-o,--output");
+Option* add_output_option(Command& app, std::string& path, const std::string& what,
+                          const std::string& name = "-o,--output");
 
 }  // namespace traj::cli

@@ -8,7 +8,8 @@
 #   public core headers include/traj/**: no core-private header (they reach consumers)
 #   io     src/io/** (with src/io/include): no CLI/, no core-private header
 #   io public headers src/io/include/**: no nlohmann/ or fmt/ (private dependencies of traj_io)
-#   cli    src/cli/**: no core-private header
+#   cli    src/cli/**: no core-private header; CLI/ only in command_line.cpp (the
+#          subcommands, the help, the man page and the completions use command_line.hpp)
 #   fmt    src/** and tests/**: fmt/format-inl.h only in src/fmt/format.cpp, and no
 #          FMT_HEADER_ONLY; the CMake files link fmt only through traj::fmt (one copy of fmt's
 #          implementation in each binary)
@@ -138,11 +139,18 @@ foreach(f IN LISTS io_files)
 endforeach()
 
 # --- cli: src/cli ----------------------------------------------------------------
+# CLI11 costs 11-12 s in each file that includes it: only command_line.cpp does.
+set(cli_files_with_cli11 command_line.cpp)
 sources_of(cli_files "${root}/src/cli")
 foreach(f IN LISTS cli_files)
   math(EXPR checked "${checked} + 1")
   include_targets("${f}" targets)
+  get_filename_component(name "${f}" NAME)
   foreach(t IN LISTS targets)
+    if(t MATCHES "^CLI/" AND NOT name IN_LIST cli_files_with_cli11)
+      violation("${f}" "${t}" "CLI11 only in command_line.cpp (the others use command_line.hpp)")
+      continue()
+    endif()
     is_core_private("${f}" "${t}" "${root}/src/cli;${io_root};${root}/include" private)
     if(private)
       violation("${f}" "${t}" "a core-private header (src/core) outside the core")
