@@ -14,6 +14,15 @@ option(TRAJ_BUILD_BENCH "Build the Google Benchmark binaries" OFF)
 option(TRAJ_WERROR "Treat warnings as errors" OFF)
 option(TRAJ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TRAJ_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; implies ASan+UBSan)" OFF)
+# The dev preset (CMakePresets.json) compiles through ccache when it is installed; an
+# explicit -DCMAKE_CXX_COMPILER_LAUNCHER wins.
+option(TRAJ_CCACHE "Compile through ccache when it is installed" OFF)
+if(TRAJ_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(TRAJ_CCACHE_PROGRAM ccache)
+  if(TRAJ_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER "${TRAJ_CCACHE_PROGRAM}")
+  endif()
+endif()
 # How the traj executable links its runtime (docs/development.md "Benchmarks"): "static"
 # (static-pie, no shared libraries: the fastest start-up), "static-runtime" (libstdc++ and
 # libgcc static, glibc shared) or "dynamic". fmt is always compiled in (traj_fmt below),
