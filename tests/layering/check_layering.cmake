@@ -8,9 +8,13 @@
 #   public core headers include/traj/**: no core-private header (they reach consumers)
 #   io     src/io/** (with src/io/include): no CLI/, no core-private header
 #   io public headers src/io/include/**: no nlohmann/ or fmt/ (private dependencies of traj_io)
-#   cli    src/cli/**: no core-private header
+#   cli    src/cli/**: no core-private header; CLI/ only in command_line.cpp (the
+#          subcommands, the help, the man page and the completions use command_line.hpp)
 #   models the core has no std::get<> (its variants are visited), and no file
 #          of src/ or include/ outside the force files names a model's constants
+#   fmt    src/** and tests/**: fmt/format-inl.h only in src/fmt/format.cpp, and no
+#          FMT_HEADER_ONLY; the CMake files link fmt only through traj::fmt (one copy of fmt's
+#          implementation in each binary)
 # A core-private header is a file under src/core, named relative to src/core
 # ("force_model.hpp", "integrators/dopri5.hpp") or by a relative path that
 # lands there; a name that resolves first in the including file's own layer
@@ -40,6 +44,14 @@ endfunction()
 function(violation file target why)
   file(RELATIVE_PATH rel "${root}" "${file}")
   message("layering: ${rel} includes \"${target}\": ${why}")
+  math(EXPR n "${violations} + 1")
+  set(violations ${n} PARENT_SCOPE)
+endfunction()
+
+# A violation that is not an #include: `what` says what the file does.
+function(violation_in file what why)
+  file(RELATIVE_PATH rel "${root}" "${file}")
+  message("layering: ${rel} ${what}: ${why}")
   math(EXPR n "${violations} + 1")
   set(violations ${n} PARENT_SCOPE)
 endfunction()
@@ -129,11 +141,18 @@ foreach(f IN LISTS io_files)
 endforeach()
 
 # --- cli: src/cli ----------------------------------------------------------------
+# CLI11 costs 11-12 s in each file that includes it: only command_line.cpp does.
+set(cli_files_with_cli11 command_line.cpp)
 sources_of(cli_files "${root}/src/cli")
 foreach(f IN LISTS cli_files)
   math(EXPR checked "${checked} + 1")
   include_targets("${f}" targets)
+  get_filename_component(name "${f}" NAME)
   foreach(t IN LISTS targets)
+    if(t MATCHES "^CLI/" AND NOT name IN_LIST cli_files_with_cli11)
+      violation("${f}" "${t}" "CLI11 only in command_line.cpp (the others use command_line.hpp)")
+      continue()
+    endif()
     is_core_private("${f}" "${t}" "${root}/src/cli;${io_root};${root}/include" private)
     if(private)
       violation("${f}" "${t}" "a core-private header (src/core) outside the core")
@@ -178,10 +197,38 @@ foreach(f IN LISTS all_src)
   endforeach()
 endforeach()
 
+# --- fmt: its implementation compiled once (src/fmt/format.cpp, the library traj_fmt) ------
+sources_of(all_files "${root}/src" "${root}/include" "${root}/tests" "${root}/bench" "${root}/fuzz")
+foreach(f IN LISTS all_files)
+  include_targets("${f}" targets)
+  if("fmt/format-inl.h" IN_LIST targets AND NOT f STREQUAL "${root}/src/fmt/format.cpp")
+    violation("${f}" "fmt/format-inl.h" "fmt's implementation is compiled once, in src/fmt/format.cpp")
+  endif()
+  file(STRINGS "${f}" defines REGEX "^[ \t]*#[ \t]*define[ \t]+FMT_HEADER_ONLY")
+  if(defines)
+    violation_in("${f}" "defines FMT_HEADER_ONLY" "header-only fmt compiles its implementation again (link traj::fmt)")
+  endif()
+endforeach()
+file(GLOB_RECURSE cmake_files "${root}/CMakeLists.txt" "${root}/*/CMakeLists.txt" "${root}/cmake/*.cmake")
+foreach(f IN LISTS cmake_files)
+  starts_with("${f}" "${root}/build" in_build)
+  if(in_build)
+    continue()
+  endif()
+  file(STRINGS "${f}" lines REGEX "fmt::fmt|FMT_HEADER_ONLY")
+  foreach(line IN LISTS lines)
+    string(REGEX REPLACE "\\$<TARGET_PROPERTY:fmt::fmt,INTERFACE_INCLUDE_DIRECTORIES>" "" rest "${line}")
+    string(REGEX REPLACE "#.*$" "" rest "${rest}")
+    if(rest MATCHES "fmt::fmt|FMT_HEADER_ONLY")
+      violation_in("${f}" "names fmt::fmt" "link traj::fmt, the one compiled copy of fmt (not the shared or header-only fmt)")
+    endif()
+  endforeach()
+endforeach()
+
 if(checked LESS 50)
   message(FATAL_ERROR "layering: only ${checked} files found under ${root}: wrong TRAJ_SOURCE_DIR?")
 endif()
 if(violations GREATER 0)
-  message(FATAL_ERROR "layering: ${violations} violation(s): includes across a layer boundary, std::get<> or model constants (${checked} files checked)")
+  message(FATAL_ERROR "layering: ${violations} violation(s): includes across a layer boundary, fmt, std::get<> or model constants (${checked} files checked)")
 endif()
 message("layering: ${checked} files, every include within its layer")
