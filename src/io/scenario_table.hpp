@@ -332,9 +332,18 @@ constexpr bool nested(const ScenarioKey& k) {
 }
 
 // The row a dotted path names ("launch.speed", "wind.layers.N.altitude"), or nullptr.
-constexpr const ScenarioKey* find_key(std::string_view dotted_path) {
-  const ScenarioObject* o = &kObjects[0];
+// (No address is compared with nullptr before the end: under
+// -fsanitize=undefined GCC 12 cannot evaluate such a comparison in a constant
+// expression, and key() below is consteval.)
+struct KeyFound {
   const ScenarioKey* key = nullptr;
+  bool found = false;
+};
+constexpr KeyFound walk_key(std::string_view dotted_path) {
+  std::size_t object = 0;   // index into kObjects of the object being walked
+  bool in_object = true;    // false past a key that holds no object
+  const ScenarioKey* key = nullptr;
+  bool found = false;
   bool want_index = false;  // after an array of objects
   for (std::size_t start = 0; start <= dotted_path.size();) {
     std::size_t dot = dotted_path.find('.', start);
@@ -342,19 +351,29 @@ constexpr const ScenarioKey* find_key(std::string_view dotted_path) {
     const std::string_view part = dotted_path.substr(start, dot - start);
     start = dot + 1;
     if (want_index) {
-      if (!is_index(part)) return nullptr;
+      if (!is_index(part)) return {};
       want_index = false;
       continue;
     }
-    if (!o) return nullptr;
-    key = nullptr;
-    for (const ScenarioKey& k : o->keys)
-      if (k.name == part) key = &k;
-    if (!key) return nullptr;
-    o = nested(*key) ? &kObjects[static_cast<std::size_t>(key->object)] : nullptr;
+    if (!in_object) return {};
+    found = false;
+    for (const ScenarioKey& k : kObjects[object].keys) {
+      if (k.name == part) {
+        key = &k;
+        found = true;
+      }
+    }
+    if (!found) return {};
+    in_object = nested(*key);
+    if (in_object) object = static_cast<std::size_t>(key->object);
     want_index = key->kind == KeyKind::object_array;
   }
-  return want_index ? nullptr : key;
+  if (want_index || !found) return {};
+  return {key, true};
+}
+constexpr const ScenarioKey* find_key(std::string_view dotted_path) {
+  const KeyFound f = walk_key(dotted_path);
+  return f.found ? f.key : nullptr;
 }
 
 }  // namespace traj::io::detail::keys
@@ -364,9 +383,9 @@ namespace traj::io::detail {
 // The row of a path, found when the code compiles: a path the table lacks
 // does not compile ("call to consteval function is not a constant expression").
 consteval const ScenarioKey& key(std::string_view dotted_path) {
-  const ScenarioKey* k = keys::find_key(dotted_path);
-  if (!k) throw "no such scenario key";
-  return *k;
+  const keys::KeyFound f = keys::walk_key(dotted_path);
+  if (!f.found) throw "no such scenario key";
+  return *f.key;
 }
 
 // A key's typed default in SI, for a scenario in units `u`.
