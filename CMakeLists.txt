@@ -47,8 +47,9 @@ function(traj_warnings target)
   # The ensemble's SIMD lanes (src/core/lanes.hpp) pass 64-byte vectors by
   # value, whose ABI differs with and without AVX-512: GCC notes it on every
   # such function. They are all inlined into the one function built per
-  # instruction set, so no call crosses between the two.
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # instruction set, so no call crosses between the two. Clang (the fuzz
+  # build) warns the same and takes the same flag.
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(${target} PRIVATE -Wno-psabi)
   endif()
   if(TRAJ_WERROR)

@@ -124,6 +124,14 @@ double SystemT<T>::mach(const StateVec& x) const
   return v_rel.norm() / c;
 }
 
-template class SystemT<double>;
+// The out-of-line members, for one trajectory (each member, not the class:
+// clang 14 would instantiate the lanes-only members of an explicitly
+// instantiated class despite their constraints).
+template SystemT<double>::SystemT(const Problem&);
+template bool SystemT<double>::plain_drag(const Problem&);
+template const RecoveryForce* SystemT<double>::recovery() const;
+template void SystemT<double>::add_breakpoint(double);
+template void SystemT<double>::deploy(std::size_t, double);
+template double SystemT<double>::mach(const StateVec&) const;
 
 }  // namespace traj

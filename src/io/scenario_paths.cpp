@@ -22,6 +22,8 @@ template <class... F>
 struct Overload : F... {
   using F::operator()...;
 };
+template <class... F>
+Overload(F...) -> Overload<F...>;  // clang 14 (the fuzz build) deduces no aggregate
 
 std::vector<std::string_view> split(std::string_view path) {
   std::vector<std::string_view> parts;

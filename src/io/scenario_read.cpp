@@ -21,6 +21,8 @@ template <class... F>
 struct Overload : F... {
   using F::operator()...;
 };
+template <class... F>
+Overload(F...) -> Overload<F...>;  // clang 14 (the fuzz build) deduces no aggregate
 
 std::string resolve(const SourceInfo& src, const std::string& rel) {
   const std::filesystem::path p(rel);
