@@ -37,13 +37,24 @@ using LaneStepper = Dop853T<LaneState>;
 #define TRAJ_LANE_TARGETS
 #endif
 
+// The general right-hand side, every model's lane code inlined once per
+// clone. Out of line (noinline), so that the general stepper below calls it
+// at its 12 stages rather than inlining it 12 times per clone: that copy was
+// ~90% of this file's compile time, and the call costs nothing measurable
+// beside an evaluation of the general models over eight lanes.
+TRAJ_LANE_TARGETS [[gnu::flatten, gnu::noinline]] LaneState rhs_general(const LaneSystem& sys, const Lanes& t,
+                                                                      const LaneState& x, const Lanes& lim) {
+  return sys.up_to(t, x, lim);
+}
+
 TRAJ_LANE_TARGETS [[gnu::flatten, gnu::noinline]] void attempt_general(LaneStepper& st, const LaneSystem& sys,
                                                                          const Lanes& t, const LaneState& x,
                                                                          const LaneState& k1, const Lanes& h,
                                                                          const Lanes& lim, LaneState& x1,
                                                                          LaneState& k13, const LaneControl& c,
                                                                          Lanes& en) {
-  en = st.attempt([&](Lanes tt, const LaneState& xx) { return sys.up_to(tt, xx, lim); }, t, x, k1, h, x1, k13, c);
+  en = st.attempt([&](Lanes tt, const LaneState& xx) { return rhs_general(sys, tt, xx, lim); }, t, x, k1, h, x1,
+                  k13, c);
 }
 
 // lim: each lane's step limit when its step ends on a breakpoint (the
