@@ -248,8 +248,11 @@ int run(const McOptions& o) {
   std::vector<Uncertain> params;
   for (const std::string& s : o.normal) params.push_back(parse_uncertain(s, true));
   for (const std::string& s : o.uniform) params.push_back(parse_uncertain(s, false));
-  std::vector<std::string> paths;
-  for (const Uncertain& u : params) paths.push_back(u.path);
+  std::vector<std::string> paths, what;
+  for (const Uncertain& u : params) {
+    paths.push_back(u.path);
+    what.push_back(u.what);
+  }
   const Shard shard = parse_shard(o.shard);
   const std::uint64_t last = shard.end(o.samples);
   const std::uint64_t count = last - shard.begin(o.samples);
@@ -259,7 +262,7 @@ int run(const McOptions& o) {
                                      "for exact percentiles (40 bytes a sample)",
                                      o.samples, count, kMaxExactSamples));
   }
-  const io::Varier varier = load_varier(files.empty() ? "" : files[0], o.input, paths);
+  const io::Varier varier = load_varier(files.empty() ? "" : files[0], o.input, paths, what);
   for (std::size_t p = 0; p < params.size(); ++p) read_values(params[p], p, varier);
   const io::Scenario& base = varier.base();
   const bool json_samples = o.samples_format == "json";

@@ -71,7 +71,8 @@ constexpr std::size_t kMaxCurves = 1000;
 std::vector<io::Scenario> sweep_scenarios(const PlotOptions& o) {
   const std::vector<std::string> files = o.input.sources();
   if (files.size() > 1) throw io::InputError("plot --vary takes one scenario file");
-  const io::Varier varier = load_varier(files.empty() ? "" : files[0], o.input, varied_paths(o.vary));
+  const io::Varier varier = load_varier(files.empty() ? "" : files[0], o.input, varied_paths(o.vary),
+                                         vary_options(o.vary));
   const Grid grid(o.vary, varier);
   if (grid.size() > kMaxCurves) {
     throw io::InputError(fmt::format("plot --vary: {} curves; at most {} fit in one picture", grid.size(), kMaxCurves));

@@ -45,7 +45,7 @@ int run(const SweepOptions& o) {
   const std::vector<std::string> files = o.input.sources();
   if (files.size() > 1) throw io::InputError("sweep takes one scenario file");
   const std::vector<std::string> paths = varied_paths(o.vary);
-  const io::Varier varier = load_varier(files.empty() ? "" : files[0], o.input, paths);
+  const io::Varier varier = load_varier(files.empty() ? "" : files[0], o.input, paths, vary_options(o.vary));
   const Grid grid(o.vary, varier);
   const Shard shard = parse_shard(o.shard);
   const std::size_t last = shard.end(grid.size());

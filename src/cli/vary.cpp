@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "traj/io/error.hpp"
+#include "traj/io/scenario_keys.hpp"
 #include "traj/io/tables.hpp"
 #include "traj/io/writers.hpp"
 
@@ -144,7 +145,23 @@ void Grid::point(std::size_t index, std::vector<double>& values) const {
   }
 }
 
-io::Varier load_varier(const std::string& path, const ScenarioInput& in, const std::vector<std::string>& paths) {
+std::vector<std::string> vary_options(const std::vector<std::string>& specs) {
+  std::vector<std::string> out;
+  for (const std::string& spec : specs) out.push_back("--vary " + spec);
+  return out;
+}
+
+io::Varier load_varier(const std::string& path, const ScenarioInput& in, const std::vector<std::string>& paths,
+                       const std::vector<std::string>& what) {
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    io::check_key_path(paths[i], what.at(i));
+    // Two values for one path: the later would silently overwrite the earlier at every point.
+    for (std::size_t j = 0; j < i; ++j) {
+      if (paths[j] == paths[i]) {
+        throw io::InputError(fmt::format("{}: {} is varied twice (also by {})", what[i], paths[i], what[j]));
+      }
+    }
+  }
   const std::vector<io::Override> overrides = in.overrides();
   io::SourceInfo src;
   std::string text = "{}";
@@ -156,7 +173,7 @@ io::Varier load_varier(const std::string& path, const ScenarioInput& in, const s
     if (path != "-") src.base_dir = std::filesystem::path(path).parent_path().string();
     text = io::read_file(path);
   }
-  io::Varier v(text, src, overrides, paths);
+  io::Varier v(text, src, overrides, paths, what);
   if (in.solver == SolverChoice::analytic && !closed_form_applies(v.base().problem)) {
     throw io::InputError(fmt::format("{}: --solver analytic: the closed form does not apply ({})", src.name,
                                      closed_form_blocker(v.base().problem)));

@@ -38,8 +38,16 @@ class Grid {
   std::size_t size_ = 1;
 };
 
-// Reads and parses the single scenario of `path` with the --set overrides.
-io::Varier load_varier(const std::string& path, const ScenarioInput& in, const std::vector<std::string>& paths);
+// The options of --vary specs, as given ("--vary launch.speed=50,60"), for messages.
+std::vector<std::string> vary_options(const std::vector<std::string>& specs);
+
+// Reads and parses the single scenario of `path` with the --set overrides,
+// to vary `paths`; what[i] is path i's option as given. Before any point
+// runs, throws InputError naming the option for a path with an unknown key,
+// a path given twice (across --vary, --vary-normal and --vary-uniform), and a
+// path that cannot apply to the scenario (io::Varier).
+io::Varier load_varier(const std::string& path, const ScenarioInput& in, const std::vector<std::string>& paths,
+                       const std::vector<std::string>& what);
 
 // "launch.angle,wind.2," (each path a CSV column, then the summary header's); with
 // `units` (--header-units), each path with the unit its values are in: "launch.speed[ft/s]".

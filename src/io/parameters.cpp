@@ -47,7 +47,7 @@ struct Varier::Impl {
 };
 
 Varier::Varier(const std::string& text, const SourceInfo& src, const std::vector<Override>& overrides,
-               const std::vector<std::string>& paths)
+               const std::vector<std::string>& paths, const std::vector<std::string>& what)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.src = src;
@@ -68,8 +68,12 @@ Varier::Varier(const std::string& text, const SourceInfo& src, const std::vector
     m.direct = m.direct && m.setters.back().has_value();
     m.rezero = m.rezero || detail::moves_zero(path);
   }
-  // A path no setter knows is tried once now, so a typo ("launch.sped") is
-  // one error before the first point, not an error record at every point.
+  // A path no setter knows is tried once now, with a number, on the nominal
+  // document: keys, types and forms are the parser's (read_values) and do
+  // not depend on the number, so a path that fails here (wind.from with the
+  // wind a vector, a key that takes no number) fails at every point. It is
+  // one error before the first point, naming the option. What depends on the
+  // value (a range, derive()'s checks) is each point's.
   for (std::size_t i = 0; i < paths.size(); ++i) {
     if (m.setters[i]) continue;
     json d = m.doc;
@@ -77,9 +81,11 @@ Varier::Varier(const std::string& text, const SourceInfo& src, const std::vector
       detail::apply_scenario_override(d, Override{paths[i], "1"});
       (void)detail::read_values(d, "", src, 0);
     } catch (const InputError& e) {
-      if (std::string_view(e.what()).find("unknown key") != std::string_view::npos) {
-        throw InputError(fmt::format("{}: {}", src.name, e.what()));
-      }
+      std::string why = e.what();
+      // apply_scenario_override's "--set PATH: ...": the option here is not --set.
+      if (const std::string set = fmt::format("--set {}: ", paths[i]); why.starts_with(set)) why.erase(0, set.size());
+      const std::string option = i < what.size() ? what[i] : fmt::format("--vary {}", paths[i]);
+      throw InputError(fmt::format("{}: {} cannot be varied in {}: {}", option, paths[i], src.name, why));
     }
   }
 }

@@ -13,6 +13,7 @@
 #include "scenario_zero.hpp"
 #include "traj/io/error.hpp"
 #include "traj/io/limits.hpp"
+#include "traj/io/scenario_keys.hpp"
 #include "traj/io/tables.hpp"
 #include "traj/flight_time.hpp"
 #include "traj/solve.hpp"
@@ -171,7 +172,9 @@ Override parse_override(std::string_view text) {
   if (eq == std::string_view::npos || eq == 0) {
     throw InputError(fmt::format("--set {}: expected key.path=value", text));
   }
-  return Override{std::string(text.substr(0, eq)), std::string(text.substr(eq + 1))};
+  Override o{std::string(text.substr(0, eq)), std::string(text.substr(eq + 1))};
+  check_key_path(o.path, fmt::format("--set {}", clip(text)));  // a typo is the option's, not the file's
+  return o;
 }
 
 namespace detail {

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -165,7 +166,7 @@ TEST(DeriveEquivalenceTest, EveryShippedScenarioEveryPath) {
     if (e.path().extension() == ".json") files.push_back(e.path());
   std::sort(files.begin(), files.end());
   ASSERT_GE(files.size(), 30u);
-  std::size_t compared = 0, direct = 0, invalid = 0;
+  std::size_t compared = 0, direct = 0, invalid = 0, refused_paths = 0;
   for (const auto& file : files) {
     const json doc = json::parse(read(file));
     std::vector<json> objects = doc.is_array() ? std::vector<json>(doc.begin(), doc.end()) : std::vector<json>{doc};
@@ -195,7 +196,28 @@ TEST(DeriveEquivalenceTest, EveryShippedScenarioEveryPath) {
       }
       for (const auto& [path, values] : cases) {
         if (path == "solver.max_steps") continue;  // the cap itself
-        const Varier v(text, src, cap, {path});
+        // A path that cannot apply to this scenario (a key that takes no number, such as a
+        // name or a word) is refused once, when the Varier is made: then --set's route
+        // must fail at every value too.
+        std::optional<Varier> made;
+        std::string refused;
+        try {
+          made.emplace(text, src, cap, std::vector<std::string>{path});
+        } catch (const InputError& e) {
+          refused = e.what();
+        }
+        if (!made) {
+          for (double value : values) {
+            SCOPED_TRACE(file.filename().string() + " " + path + "=" + shortest(value) + ": " + refused);
+            const Outcome b = fly([&] {
+              return set_route(text, src, {cap[0], Override{path, shortest(value)}}, nominal, path);
+            });
+            EXPECT_FALSE(b.error.empty());
+            ++refused_paths;
+          }
+          continue;
+        }
+        const Varier& v = *made;
         direct += v.direct(0) ? 1 : 0;
         for (double value : values) {
           SCOPED_TRACE(file.filename().string() + " " + path + "=" + shortest(value));
@@ -221,7 +243,8 @@ TEST(DeriveEquivalenceTest, EveryShippedScenarioEveryPath) {
   // Keys that need a companion (earth.latitude and earth.azimuth, body.twist and
   // body.length) are invalid alone, so most scenarios reject them: at most 3/5.
   EXPECT_LT(invalid, compared * 3 / 5);
-  std::printf("compared %zu points (%zu direct paths), %zu invalid\n", compared, direct, invalid);
+  std::printf("compared %zu points (%zu direct paths), %zu invalid, %zu values of paths refused up front\n", compared,
+              direct, invalid, refused_paths);
 }
 
 }  // namespace

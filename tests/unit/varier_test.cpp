@@ -90,7 +90,8 @@ TEST(VarierTest, MistypedPathIsRefusedBeforeAnyPoint) {
     const Varier v(kGolf, SourceInfo{"x.json", ""}, {}, {"launch.sped"});
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "x.json: launch.sped: unknown key (did you mean \"speed\"?)");
+    EXPECT_STREQ(e.what(), "--vary launch.sped: launch.sped cannot be varied in x.json: launch.sped: unknown key (did "
+                           "you mean \"speed\"?)");
   }
 }
 
@@ -121,12 +122,23 @@ TEST(VarierTest, ValuesWithUnits) {
     EXPECT_STREQ(e.what(), "--vary launch.speed=50 kg: unit \"kg\" is a mass, expected a speed (e.g. m/s)");
   }
   const std::string english = R"({"units":"english","launch":{"speed":100,"angle":10}})";
-  const Varier en(english, SourceInfo{"x.json", ""}, {}, {"launch.speed", "wind.velocity.2"});
+  const Varier en(english, SourceInfo{"x.json", ""}, {}, {"launch.speed"});
   EXPECT_EQ(en.value(0, "100", "--vary"), 100.0);
   EXPECT_NEAR(en.value(0, "30.48 m/s", "--vary"), 100.0, 1e-12);
   EXPECT_EQ(en.value(0, "100 ft/s", "--vary"), 100.0);
-  EXPECT_FALSE(en.direct(1));  // no wind in the scenario: --set's route, and still a speed
-  EXPECT_NEAR(en.value(1, "3.048 m/s", "--vary"), 10.0, 1e-12);
+}
+
+TEST(VarierTest, PathThatCannotApplyIsRefusedOnce) {
+  // No wind in the scenario: --set wind.velocity.2=V makes "velocity" an object, which
+  // no value can mend, so the path is refused before any point, naming the option.
+  const std::string english = R"({"units":"english","launch":{"speed":100,"angle":10}})";
+  try {
+    const Varier v(english, SourceInfo{"x.json", ""}, {}, {"wind.velocity.2"}, {"--vary wind.velocity.2=1,2"});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "--vary wind.velocity.2=1,2: wind.velocity.2 cannot be varied in x.json: wind.velocity: "
+                           "expected an array of 3 numbers [x, y, z], got an object");
+  }
 }
 
 }  // namespace

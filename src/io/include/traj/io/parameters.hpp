@@ -28,9 +28,14 @@ namespace traj::io {
 class Varier {
  public:
   // `text` is one scenario document (an object). Throws InputError for a
-  // scenario that is invalid before any value is varied.
+  // scenario that is invalid before any value is varied, and for a path that
+  // cannot apply to it (a key the scenario's form does not hold, as wind.from
+  // with a wind given as [x, y, z]; a key that takes no number), found once
+  // here on the nominal scenario rather than at every point. `what[i]` names
+  // path i's option in that message ("--vary wind.from=0:90:1"; "--vary PATH"
+  // when not given).
   Varier(const std::string& text, const SourceInfo& src, const std::vector<Override>& overrides,
-         const std::vector<std::string>& paths);
+         const std::vector<std::string>& paths, const std::vector<std::string>& what = {});
   ~Varier();
   Varier(Varier&&) noexcept;
 

@@ -117,6 +117,14 @@ std::span<const ScenarioObject> scenario_objects();  // every object, root first
 // --vary names (array indices as N or digits), or nullptr.
 const ScenarioKey* find_scenario_key(std::string_view dotted_path);
 
+// Throws InputError, naming `what` (the option as given: "--set launch.sped=50")
+// and the path, when a part of a --set or --vary path is no key of the object
+// it is in ("launch.sped: unknown key (did you mean \"speed\"?)"), so that a
+// typo in an option is blamed on the option, not on the scenario it is
+// applied to. Only keys are checked: whether the path fits a given scenario
+// (a component of a wind given as an object) is the parser's to say.
+void check_key_path(std::string_view dotted_path, std::string_view what);
+
 // Every leaf key as a dotted path ("launch.speed", "rocket.stages.0.dry_mass",
 // "recovery.0.deploy.altitude": arrays as index 0), for completion; vectors
 // as themselves ("launch.velocity").

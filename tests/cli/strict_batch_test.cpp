@@ -1,0 +1,98 @@
+// Batches that cannot lie, and the last strict inputs: each refused or
+// corrected input with its exact command, its exit code and its one line.
+// Every varied path is checked once on the nominal scenario before the first
+// point: a path that cannot apply, a path given twice, a typo in an option
+// (exit 2, one line naming the option, nothing on stdout, at once).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#include "run_traj.hpp"
+
+namespace traj::test {
+namespace {
+
+constexpr double kAtOnceS = 0.1;  // s: wall time of a batch refused before its first point
+
+const std::string kGolf = source_path("scenarios/golf_dop853.json");  // wind [x, y, z]
+
+struct Refused {
+  const char* name;
+  std::vector<std::string> args;
+  std::string line;  // the whole stderr line, without "\n"
+};
+
+void PrintTo(const Refused& r, std::ostream* os) { *os << r.name; }
+
+class RefusedTest : public ::testing::TestWithParam<Refused> {};
+
+TEST_P(RefusedTest, ExitTwoOneLineNoOutput) {
+  const Refused& c = GetParam();
+  const RunResult r = run_traj(c.args);
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out.substr(0, 300);
+  EXPECT_EQ(r.err, c.line + "\n");
+}
+
+const Refused kRefused[] = {
+    // A path that cannot apply to the scenario: wind.from with the wind a vector.
+    {"SweepPathThatCannotApply", {"sweep", kGolf, "--vary", "wind.from=0:90:1"},
+     "traj: --vary wind.from=0:90:1: wind.from cannot be varied in " + kGolf + ": wind is an array, not an object"},
+    {"MonteCarloPathThatCannotApply", {"montecarlo", kGolf, "--samples", "1000", "--vary-normal", "wind.from=90,5"},
+     "traj: --vary-normal wind.from=90,5: wind.from cannot be varied in " + kGolf + ": wind is an array, not an object"},
+    {"PlotPathThatCannotApply", {"plot", kGolf, "--vary", "wind.from=0,90"},
+     "traj: --vary wind.from=0,90: wind.from cannot be varied in " + kGolf + ": wind is an array, not an object"},
+    // A key that takes no number can never be varied.
+    {"SweepFlagPath", {"sweep", kGolf, "--vary", "solver.numeric=0,1"},
+     "traj: --vary solver.numeric=0,1: solver.numeric cannot be varied in " + kGolf +
+         ": solver.numeric: expected true or false, got the number 1"},
+    // The same path twice, across the options.
+    {"SweepPathTwice", {"sweep", kGolf, "--vary", "launch.speed=50,60", "--vary", "launch.speed=70,80"},
+     "traj: --vary launch.speed=70,80: launch.speed is varied twice (also by --vary launch.speed=50,60)"},
+    {"MonteCarloPathTwice",
+     {"montecarlo", kGolf, "--samples", "10", "--vary-normal", "launch.speed=70,1", "--vary-uniform",
+      "launch.speed=10,11"},
+     "traj: --vary-uniform launch.speed=10,11: launch.speed is varied twice (also by --vary-normal launch.speed=70,1)"},
+    {"PlotPathTwice", {"plot", kGolf, "--vary", "launch.angle=10", "--vary", "launch.angle=20"},
+     "traj: --vary launch.angle=20: launch.angle is varied twice (also by --vary launch.angle=10)"},
+    // A typo in an option is the option's, not the file's.
+    {"SweepTypo", {"sweep", kGolf, "--vary", "launch.sped=50,60"},
+     "traj: --vary launch.sped=50,60: launch.sped: unknown key (did you mean \"speed\"?)"},
+    {"MonteCarloTypo", {"montecarlo", kGolf, "--samples", "10", "--vary-uniform", "launch.sped=50,60"},
+     "traj: --vary-uniform launch.sped=50,60: launch.sped: unknown key (did you mean \"speed\"?)"},
+    {"SetTypoWithFile", {"run", kGolf, "--set", "launch.sped=50"},
+     "traj: --set launch.sped=50: launch.sped: unknown key (did you mean \"speed\"?)"},
+    {"SetTypoDeepWithFile", {"summary", kGolf, "--set", "wind.layers.0.altitudee=5"},
+     "traj: --set wind.layers.0.altitudee=5: wind.layers.0.altitudee: unknown key (did you mean \"altitude\"?)"},
+};
+
+INSTANTIATE_TEST_SUITE_P(Cli, RefusedTest, ::testing::ValuesIn(kRefused),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(StrictBatchTest, PathThatCannotApplyIsRefusedAtOnce) {
+  const auto start = std::chrono::steady_clock::now();
+  const RunResult r = run_traj({"sweep", kGolf, "--vary", "wind.from=0:90:1"});
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_EQ(lines(r.err).size(), 1u) << r.err;  // no per-point warning lines
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_LT(wall, kAtOnceS);
+}
+
+TEST(StrictBatchTest, ValueErrorsStayEachPointsOwn) {
+  // launch.angle applies; 95 is out of range at that point only.
+  const RunResult r = run_traj({"sweep", kGolf, "--vary", "launch.angle=10,95"});
+  EXPECT_EQ(r.rc, 4) << r.err;
+  EXPECT_EQ(lines(r.out).size(), 3u) << r.out;  // header, a summary, an error row
+  EXPECT_NE(r.err.find("grid point 1 (launch.angle=95)"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace traj::test
