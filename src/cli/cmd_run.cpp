@@ -76,7 +76,8 @@ Action setup_run(Command& app) {
   sub->add_option("--format", opt->format, "csv or json")->check(one_of({"csv", "json"}));
   sub->add_option("--columns", opt->columns,
                   "Only these columns, in this order: t,x,y (CSV header and JSON rows; scenario and event too)")
-      ->type_name("LIST");
+      ->type_name("LIST")
+      ->check(column_list());
   add_header_units_option(*sub, opt->header_units);
   add_output_option(*sub, opt->output, "Write the trajectory");
   add_precision_option(*sub);

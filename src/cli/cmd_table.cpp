@@ -98,7 +98,8 @@ Action setup_table(Command& app) {
   sub->add_option("--to", opt->to, "Last row (default: the end of the flight)")->type_name("LENGTH");
   sub->add_option("--format", opt->format, "csv or json")->check(one_of({"csv", "json"}));
   sub->add_option("--columns", opt->columns, "Only these columns, in this order: x,drop_moa,windage_moa (CSV and JSON)")
-      ->type_name("LIST");
+      ->type_name("LIST")
+      ->check(column_list());
   add_header_units_option(*sub, opt->header_units);
   add_output_option(*sub, opt->output, "Write the table");
   add_precision_option(*sub);

@@ -58,6 +58,14 @@ Check one_of(std::vector<std::string> names) {
       desc};
 }
 
+Check column_list() {
+  return Check{[](std::string& text) -> std::string {
+                 if (text.empty()) return "give at least one column (leave the option out for every column), got \"\"";
+                 return {};
+               },
+               ""};
+}
+
 Check whole_number(std::uint64_t min, std::uint64_t max) {
   return Check{
       [min, max](std::string& text) -> std::string {

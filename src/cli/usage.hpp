@@ -26,6 +26,8 @@ Action setup_help(Command& app);
 // Validators whose messages read as traj's own (CLI11 puts "--name: " before them):
 // a value among `names` ("must be one of csv, json, got \"xml\"; did you mean ...").
 Check one_of(std::vector<std::string> names);
+// A list of columns: not empty ("--columns \"$COLS\"" with COLS unset is a slip, not "every column").
+Check column_list();
 // A whole number min..max, digits only.
 Check whole_number(std::uint64_t min, std::uint64_t max);
 // Option `name`'s quantity of dimension `d`, > 0: "0.5 ms", "0.5ms" or a bare

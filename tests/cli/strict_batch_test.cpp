@@ -71,6 +71,11 @@ const Refused kRefused[] = {
      "traj: --set launch.sped=50: launch.sped: unknown key (did you mean \"speed\"?)"},
     {"SetTypoDeepWithFile", {"summary", kGolf, "--set", "wind.layers.0.altitudee=5"},
      "traj: --set wind.layers.0.altitudee=5: wind.layers.0.altitudee: unknown key (did you mean \"altitude\"?)"},
+    // An empty column list (an unset "$COLS") is not "every column".
+    {"RunEmptyColumns", {"run", kGolf, "--columns", ""},
+     "traj run: --columns: give at least one column (leave the option out for every column), got \"\""},
+    {"TableEmptyColumns", {"table", kGolf, "--every", "10", "--columns", ""},
+     "traj table: --columns: give at least one column (leave the option out for every column), got \"\""},
 };
 
 INSTANTIATE_TEST_SUITE_P(Cli, RefusedTest, ::testing::ValuesIn(kRefused),
