@@ -125,15 +125,20 @@ void Reader::allow(std::span<const std::string_view> keys) const {
 }
 
 const json* Reader::find(std::string_view key) const {
+  const json* v = nullptr;
   if (flat_size_ <= kFlat) {
     for (std::size_t i = 0; i < flat_size_; ++i) {
       const Entry& e = flat_[i];
-      if (e.key.size() == key.size() && e.key == key) return e.value->is_null() ? nullptr : e.value;
+      if (e.key.size() == key.size() && e.key == key) v = e.value;
     }
-    return nullptr;
+  } else {
+    const auto it = object_->find(key);  // std::less<>: no std::string made for the key
+    if (it != object_->end()) v = &it->second;
   }
-  const auto it = object_->find(key);  // std::less<>: no std::string made for the key
-  return it == object_->end() || it->second.is_null() ? nullptr : &it->second;
+  // null is no value of any key (the schema allows it nowhere): an error, not
+  // the default, which is what leaving the key out means.
+  if (v && v->is_null()) fail(key, "null is not a value (leave the key out for its default)");
+  return v;
 }
 
 bool Reader::has(std::string_view key) const { return find(key) != nullptr; }

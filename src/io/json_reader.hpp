@@ -57,7 +57,7 @@ class Reader {
   [[noreturn]] void fail(std::string_view key, std::string_view what) const;
 
  private:
-  const json* find(std::string_view key) const;  // the value at key, nullptr when absent or null
+  const json* find(std::string_view key) const;  // the value at key, nullptr when absent; throws for null
 
   const json& j_;
   const json::object_t* object_ = nullptr;

@@ -27,6 +27,8 @@ namespace {
 
 void apply_override(json& doc, const Override& o) {
   json* node = &doc;
+  json* parent = nullptr;  // the object holding the last key, if it is one
+  std::string last;
   std::size_t start = 0;
   std::string walked;
   for (;;) {
@@ -35,6 +37,7 @@ void apply_override(json& doc, const Override& o) {
     if (part.empty()) throw InputError(fmt::format("--set {}: empty key in path", o.path));
     const bool index = part.find_first_not_of("0123456789") == std::string::npos && part.size() < 9;
     json* next = nullptr;
+    parent = nullptr;
     if (node->is_array() && index) {
       const std::size_t i = std::stoul(part);
       if (i > node->size()) throw InputError(fmt::format("--set {}: index {} past the end of {}", o.path, i, walked));
@@ -42,6 +45,8 @@ void apply_override(json& doc, const Override& o) {
       next = &(*node)[i];
     } else if (node->is_object() || node->is_null()) {
       if (node->is_null()) *node = json::object();
+      parent = node;
+      last = part;
       next = &(*node)[part];
     } else {
       throw InputError(fmt::format("--set {}: {} is {}, not an object", o.path, walked, detail::describe(*node)));
@@ -53,6 +58,11 @@ void apply_override(json& doc, const Override& o) {
   }
   json value = json::parse(o.value, nullptr, false);
   if (value.is_discarded()) value = o.value;  // not JSON: a plain string ("30 deg", "english")
+  // key=null takes the key out (its default applies): null is no value in a scenario.
+  if (value.is_null() && parent) {
+    parent->erase(last);
+    return;
+  }
   *node = std::move(value);
 }
 

@@ -99,5 +99,15 @@ TEST(StrictBatchTest, ValueErrorsStayEachPointsOwn) {
   EXPECT_NE(r.err.find("grid point 1 (launch.angle=95)"), std::string::npos) << r.err;
 }
 
+TEST(StrictBatchTest, SetNullTakesTheKeyOut) {
+  // null in a file is an error (tests/bad_inputs/launch_angle_null.json); on the command line it
+  // removes the file's key, so the default applies: the same as never giving it.
+  const RunResult without = run_traj({"summary", kGolf, "--set", "wind=null"});
+  const RunResult calm = run_traj({"summary", kGolf, "--set", "wind=[0,0,0]"});
+  EXPECT_EQ(without.rc, 0) << without.err;
+  EXPECT_EQ(calm.rc, 0) << calm.err;
+  EXPECT_EQ(without.out, calm.out);
+}
+
 }  // namespace
 }  // namespace traj::test
