@@ -16,8 +16,10 @@
 #include "scenario_table.hpp"
 #include "scenario_values.hpp"
 #include "traj/io/error.hpp"
+#include "traj/io/limits.hpp"
 #include "traj/io/tables.hpp"
 #include "traj/flight_time.hpp"
+#include "traj/solve.hpp"
 #include "traj/spin_drift.hpp"
 #include "traj/vacuum.hpp"
 
@@ -524,6 +526,18 @@ Scenario derive(const ScenarioValues& v) {
   s.explicit_max_steps = v.solver.max_steps.has_value();
   if (!s.explicit_max_time) p.solver.max_time = default_max_time(p);
   if (!s.explicit_max_steps) p.solver.max_steps = default_max_steps(p);
+  // A fixed step with no solver.max_steps: the default limit follows max_time / dt, so a
+  // tiny dt would run without bound. Refused here, as output rows are (limits.hpp).
+  const bool integrates = !closed_form_applies(p) || p.solver.force_numeric;
+  if (!s.explicit_max_steps && integrates && (p.solver.method == Method::rk4 || p.solver.method == Method::euler)) {
+    const double steps = p.solver.max_time / p.solver.dt;
+    if (!(steps <= kMaxFixedSteps)) {
+      c.fail("solver.dt", fmt::format("{} gives about {:.3g} steps over solver.max_time {}, more than the limit of {:g}; "
+                                      "raise solver.dt, lower solver.max_time, or set solver.max_steps",
+                                      c.show(p.solver.dt, Dim::time), steps, c.show(p.solver.max_time, Dim::time),
+                                      kMaxFixedSteps));
+    }
+  }
 
   // A zero: the bore along the line of sight, until the zero is solved on this scenario
   // (scenario_zero.hpp). derive() calls no solver.

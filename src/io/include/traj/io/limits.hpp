@@ -15,6 +15,9 @@ namespace traj::io {
 
 inline constexpr double kMaxRows = 1e7;                            // trajectory rows per scenario
 inline constexpr std::size_t kMaxFileBytes = 64u * 1024u * 1024u;  // scenario, table or motor file
+// Steps of a fixed-step run (rk4, euler) over solver.max_time when solver.max_steps is not
+// given (its default, twice max_time / dt, would not bound it): minutes of computing.
+inline constexpr double kMaxFixedSteps = 1e9;
 
 // Upper bound (s) on the simulated time: the closed-form time of flight when
 // it applies (it samples the whole flight), else solver.max_time.
