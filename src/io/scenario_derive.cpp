@@ -416,6 +416,11 @@ void derive_solver(const Checker& c, const SolverValues& v, Problem& p) {
   if (m != key("solver.method").init.word) s.force_numeric = true;  // another method than the default: no closed form
   s.rtol = or_default(v.rtol, key("solver.rtol"));
   c.positive("solver.rtol", s.rtol, Dim::none);
+  // A relative error below a few units in the last place of a double cannot be met:
+  // the step shrinks to min_step and the run fails at once (step_underflow, non_finite).
+  if (s.rtol < kMinRtol) {
+    c.fail("solver.rtol", fmt::format("{:g} is below what double precision can meet (at least {:g})", s.rtol, kMinRtol));
+  }
   s.atol = or_default(v.atol, key("solver.atol"));
   c.positive("solver.atol", s.atol, Dim::none);
   s.dt = or_default(v.dt, key("solver.dt"));

@@ -18,6 +18,9 @@ inline constexpr std::size_t kMaxFileBytes = 64u * 1024u * 1024u;  // scenario, 
 // Steps of a fixed-step run (rk4, euler) over solver.max_time when solver.max_steps is not
 // given (its default, twice max_time / dt, would not bound it): minutes of computing.
 inline constexpr double kMaxFixedSteps = 1e9;
+// The smallest solver.rtol: about 4.5 times the double epsilon (2.2e-16); below it no step
+// meets the tolerance.
+inline constexpr double kMinRtol = 1e-15;
 
 // Upper bound (s) on the simulated time: the closed-form time of flight when
 // it applies (it samples the whole flight), else solver.max_time.
