@@ -91,8 +91,21 @@ std::string unreachable_message(const io::Scenario& s, const AimTarget& t, const
                        io::from_si(r.speed_tried, io::Dim::speed, s.units), io::unit_symbol(io::Dim::speed, s.units),
                        launch_polar(s.problem).angle * kDeg, len(r.max_range), lu);
   }
+  if (r.max_range == 0.0) {
+    // No range at all: the flights do not finish (a speed so large the state overflows), or
+    // the shot has no speed to carry it, whatever the target's height.
+    const Summary nominal = solve(s.problem, SolveOptions{}, {});
+    if (nominal.status == Status::non_finite || nominal.status == Status::step_underflow) {
+      return fmt::format("unreachable: no flight at this speed finishes (the scenario's own flight ends {} at t = {:g} s)",
+                         to_string(nominal.status), nominal.final_state.t);
+    }
+  }
+  const double d = t.z ? std::hypot(t.x, *t.z) : std::fabs(t.x);
+  if (r.max_range == 0.0 && t.y <= s.problem.launch.position.y()) {  // the apex is the launch point, at least
+    return fmt::format("unreachable: the target at {} {} is beyond the maximum range at this speed, 0 {}",
+                       readable(len(d)), lu, lu);
+  }
   if (r.max_range > 0.0) {
-    const double d = t.z ? std::hypot(t.x, *t.z) : std::fabs(t.x);
     return fmt::format("unreachable: the target at {} {} is beyond the maximum range at this speed, {:.1f} {} at "
                        "{:.1f}°",
                        readable(len(d)), lu, len(r.max_range), lu, r.max_range_angle * kDeg);

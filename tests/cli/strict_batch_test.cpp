@@ -99,6 +99,19 @@ TEST(StrictBatchTest, ValueErrorsStayEachPointsOwn) {
   EXPECT_NE(r.err.find("grid point 1 (launch.angle=95)"), std::string::npos) << r.err;
 }
 
+TEST(StrictBatchTest, AimReasonAtSpeedZero) {
+  const RunResult r = run_traj({"aim", kGolf, "--set", "launch.speed=0", "--target", "100"});
+  EXPECT_EQ(r.rc, 6) << r.err;
+  EXPECT_EQ(r.err, "traj: aim: unreachable: the target at 100.0 m is beyond the maximum range at this speed, 0 m\n");
+}
+
+TEST(StrictBatchTest, AimReasonAtOverflowingSpeed) {
+  const RunResult r = run_traj({"aim", kGolf, "--set", "launch.speed=1e308", "--target", "100"});
+  EXPECT_EQ(r.rc, 6) << r.err;
+  EXPECT_EQ(r.err,
+            "traj: aim: unreachable: no flight at this speed finishes (the scenario's own flight ends non_finite at t = 0 s)\n");
+}
+
 TEST(StrictBatchTest, SetNullTakesTheKeyOut) {
   // null in a file is an error (tests/bad_inputs/launch_angle_null.json); on the command line it
   // removes the file's key, so the default applies: the same as never giving it.
