@@ -127,6 +127,7 @@ void load_file(const std::string& path, const SourceInfo& src, std::shared_ptr<c
 void read_cd_table(const Reader& r, const ScenarioKey& k, ScenarioValues& v, std::size_t, const SourceInfo& src) {
   DragValues& d = v.drag;
   d.cd_table_path = r.string(k.name);
+  if (d.cd_table_path.empty()) r.fail(k.name, "expected a file name (a Mach, Cd CSV table), got an empty string");
   load_file(d.cd_table_path, src, d.cd_table, d.cd_table_error, [](const std::string& p) { return load_cd_table(p); });
 }
 
