@@ -169,14 +169,15 @@ void read_recovery(const Reader& r, const ScenarioKey& k, ScenarioValues& v, std
 // an object with an optional "delay".
 void read_deploy(const Reader& d, const ScenarioKey& k, ScenarioValues& values, std::size_t i, const SourceInfo&) {
   RecoveryValues& v = values.recovery.at(i);
-  const auto kind_of = [&](const std::string& word, std::string_view key) {
+  // `at` is the object holding the word: the device ("deploy": "x") or its deploy object ("event": "x").
+  const auto kind_of = [&](const Reader& at, const std::string& word, std::string_view key) {
     if (word == "apogee") return DeployKind::apogee;
     if (word == "ejection") return DeployKind::ejection;
-    d.fail(key, fmt::format("unknown deploy event \"{}\" (expected \"apogee\", \"ejection\", or an object with "
+    at.fail(key, fmt::format("unknown deploy event \"{}\" (expected \"apogee\", \"ejection\", or an object with "
                              "altitude or time)", word));
   };
   if (d.at(k.name).is_string()) {
-    v.kind = kind_of(d.string(k.name), k.name);
+    v.kind = kind_of(d, d.string(k.name), k.name);
     return;
   }
   const Reader r = d.object(k.name);
@@ -184,7 +185,7 @@ void read_deploy(const Reader& d, const ScenarioKey& k, ScenarioValues& values, 
   r.allow(scenario_object(k.object).names);
   const int n = int(r.has("event")) + int(r.has("altitude")) + int(r.has("time"));
   if (n != 1) r.fail("", "give exactly one of event, altitude, time");
-  if (r.has("event")) v.kind = kind_of(r.string("event"), "event");
+  if (r.has("event")) v.kind = kind_of(r, r.string("event"), "event");
   if (r.has("altitude")) {
     v.kind = DeployKind::altitude;
     v.altitude = r.quantity("altitude", key("recovery.N.deploy.altitude").dim);
