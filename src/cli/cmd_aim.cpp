@@ -154,6 +154,7 @@ int zero(const AimCliOptions& o, const io::Scenario& s, const AimOptions& ao, io
 }
 
 int run(const AimCliOptions& o) {
+  refuse_overwriting_inputs(o.output, o.input.files, "-o");
   const auto scenarios = o.input.load();
   if (scenarios.size() != 1) throw io::InputError("aim takes one scenario");
   const io::Scenario& s = scenarios[0];

@@ -238,6 +238,10 @@ struct Drawn {
 };
 
 int run(const McOptions& o) {
+  std::vector<std::string> inputs = o.input.files;
+  inputs.insert(inputs.end(), o.merge.begin(), o.merge.end());
+  refuse_overwriting_inputs(o.output, inputs, "-o");
+  refuse_overwriting_inputs(o.samples_out, inputs, "--samples-out");
   if (!o.merge.empty()) {
     if (!o.input.files.empty() || o.samples > 0) throw io::InputError("--merge takes only per-sample files");
     return merge(o);

@@ -91,6 +91,9 @@ std::vector<io::Scenario> sweep_scenarios(const PlotOptions& o) {
 }
 
 int run(const PlotOptions& o) {
+  std::vector<std::string> inputs = o.input.files;
+  inputs.push_back(o.csv);
+  refuse_overwriting_inputs(o.output, inputs, "-o");
   if (!o.csv.empty()) return run_csv(o);
   const io::TrajectoryColumn& xc = column(!o.x_column.empty() ? o.x_column : "x");
   const io::TrajectoryColumn& yc = column(!o.y_column.empty() ? o.y_column : (o.view == "top" ? "z" : "y"));

@@ -23,6 +23,7 @@ struct RunOptions {
 };
 
 int run(const RunOptions& o) {
+  refuse_overwriting_inputs(o.output, o.input.files, "-o");
   const auto scenarios = o.input.load();
   for (const auto& s : scenarios) {  // refuse billions of rows before computing any
     const char* origin = o.interval > 0.0   ? "--interval"

@@ -50,6 +50,7 @@ struct Result {
 };
 
 int run(const SummaryOptions& o) {
+  refuse_overwriting_inputs(o.output, o.input.files, "-o");
   const std::vector<io::Override> overrides = o.input.overrides();
   const std::vector<std::string> files = o.input.sources();
   const bool csv = o.format == "csv";

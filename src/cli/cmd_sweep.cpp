@@ -42,6 +42,7 @@ struct Row {
 };
 
 int run(const SweepOptions& o) {
+  refuse_overwriting_inputs(o.output, o.input.files, "-o");
   const std::vector<std::string> files = o.input.sources();
   if (files.size() > 1) throw io::InputError("sweep takes one scenario file");
   const std::vector<std::string> paths = varied_paths(o.vary);

@@ -35,6 +35,7 @@ struct TableOptions {
 std::string in_unit(double m, const io::TableDistance& u) { return fmt::format("{:g} {}", m / u.per_unit, u.unit); }
 
 int run(const TableOptions& o) {
+  refuse_overwriting_inputs(o.output, o.input.files, "-o");
   const auto scenarios = o.input.load();
   if (scenarios.size() != 1) throw io::InputError("table takes one scenario");
   const io::Scenario& s = scenarios[0];

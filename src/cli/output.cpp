@@ -200,6 +200,21 @@ void Output::commit() {
   done_ = true;
 }
 
+void refuse_overwriting_inputs(const std::string& path, const std::vector<std::string>& inputs,
+                               std::string_view option) {
+  if (path.empty() || path == "-") return;
+  struct stat out {};
+  if (::stat(path.c_str(), &out) != 0 || !S_ISREG(out.st_mode)) return;  // no file yet, or written in place
+  for (const std::string& in : inputs) {
+    struct stat st {};
+    if (in.empty() || in == "-" || ::stat(in.c_str(), &st) != 0) continue;
+    if (st.st_dev == out.st_dev && st.st_ino == out.st_ino) {
+      throw io::InputError(fmt::format("{} {}: is the input {}; writing it would replace it (choose another file)",
+                                       option, io::clip(path), io::clip(in)));
+    }
+  }
+}
+
 void write_output(const std::string& path, std::string_view data) {
   Output out(path);
   out.write(data);

@@ -27,6 +27,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "command_line.hpp"
 #include "signals.hpp"
@@ -60,6 +61,13 @@ class Output {
 
 // The whole of `data` through Output: open, write, commit.
 void write_output(const std::string& path, std::string_view data);
+
+// Throws io::InputError (exit 2, before anything is computed or written) when
+// `path`, the value of output option `option` ("-o"), is the same file as one
+// of `inputs` (symlinks and hard links followed): writing it would replace the
+// input. "" and "-" are never an input's file.
+void refuse_overwriting_inputs(const std::string& path, const std::vector<std::string>& inputs,
+                               std::string_view option);
 
 // Registers an output option the same way for every subcommand (-o,--output
 // unless `name` says otherwise); `what` starts the help text ("Write the

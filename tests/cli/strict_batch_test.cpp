@@ -99,6 +99,48 @@ TEST(StrictBatchTest, ValueErrorsStayEachPointsOwn) {
   EXPECT_NE(r.err.find("grid point 1 (launch.angle=95)"), std::string::npos) << r.err;
 }
 
+// A scratch directory, removed at the end.
+struct Scratch {
+  std::filesystem::path dir;
+  Scratch() {
+    dir = std::filesystem::temp_directory_path() / ("traj_strict_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+  }
+  ~Scratch() { std::filesystem::remove_all(dir); }
+};
+
+std::string read_all(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(StrictBatchTest, OutputNamingAnInputIsRefused) {
+  Scratch t;
+  const std::filesystem::path shot = t.dir / "shot.json";
+  std::filesystem::copy_file(kGolf, shot);
+  const std::string before = read_all(shot);
+  const RunResult r = run_traj({"run", shot.string(), "-o", shot.string()});
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_EQ(r.err, "traj: -o " + shot.string() + ": is the input " + shot.string() +
+                       "; writing it would replace it (choose another file)\n");
+  EXPECT_EQ(read_all(shot), before);
+  // Through another name for the same file (a symlink).
+  const std::filesystem::path link = t.dir / "link.json";
+  std::filesystem::create_symlink(shot, link);
+  const RunResult s = run_traj({"summary", shot.string(), "-o", link.string()});
+  EXPECT_EQ(s.rc, 2) << s.err;
+  EXPECT_EQ(read_all(shot), before);
+  // montecarlo's per-sample file and its --merge inputs too.
+  const RunResult m = run_traj({"montecarlo", shot.string(), "--samples", "2", "--vary-normal", "launch.speed=70,1",
+                                "--samples-out", shot.string()});
+  EXPECT_EQ(m.rc, 2) << m.err;
+  EXPECT_EQ(m.err, "traj: --samples-out " + shot.string() + ": is the input " + shot.string() +
+                       "; writing it would replace it (choose another file)\n");
+  EXPECT_EQ(read_all(shot), before);
+}
+
 TEST(StrictBatchTest, AimReasonAtSpeedZero) {
   const RunResult r = run_traj({"aim", kGolf, "--set", "launch.speed=0", "--target", "100"});
   EXPECT_EQ(r.rc, 6) << r.err;
