@@ -268,6 +268,10 @@ int run(const McOptions& o) {
   }
   const io::Varier varier = load_varier(files.empty() ? "" : files[0], o.input, paths, what);
   for (std::size_t p = 0; p < params.size(); ++p) read_values(params[p], p, varier);
+  if (params.empty()) {  // a run, not an error; but every sample is the nominal scenario
+    fmt::print(stderr, "traj: warning: --samples {}: no --vary-normal or --vary-uniform, so every sample is the same "
+                       "scenario\n", o.samples);
+  }
   const io::Scenario& base = varier.base();
   const bool json_samples = o.samples_format == "json";
   // Both outputs open before any sample is drawn: an unwritable -o fails

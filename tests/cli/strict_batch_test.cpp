@@ -141,6 +141,14 @@ TEST(StrictBatchTest, OutputNamingAnInputIsRefused) {
   EXPECT_EQ(read_all(shot), before);
 }
 
+TEST(StrictBatchTest, SamplesWithoutVariationWarn) {
+  const RunResult r = run_traj({"montecarlo", kGolf, "--samples", "100"});
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(r.err,
+            "traj: warning: --samples 100: no --vary-normal or --vary-uniform, so every sample is the same scenario\n");
+  EXPECT_NE(r.out.find("\"samples\":100"), std::string::npos) << r.out;
+}
+
 TEST(StrictBatchTest, AimReasonAtSpeedZero) {
   const RunResult r = run_traj({"aim", kGolf, "--set", "launch.speed=0", "--target", "100"});
   EXPECT_EQ(r.rc, 6) << r.err;
