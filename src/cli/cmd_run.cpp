@@ -82,7 +82,7 @@ Action setup_run(Command& app) {
   add_header_units_option(*sub, opt->header_units);
   add_output_option(*sub, opt->output, "Write the trajectory");
   add_precision_option(*sub);
-  add_pretty_option(*sub);
+  add_pretty_option(*sub, &opt->format);
   return [sub, opt]() { return sub->parsed() ? run(*opt) : -1; };
 }
 

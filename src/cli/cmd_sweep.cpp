@@ -116,7 +116,7 @@ Action setup_sweep(Command& app) {
   add_output_option(*sub, opt->output, "Write the summaries");
   add_jobs_option(*sub, opt->jobs);
   add_precision_option(*sub);
-  add_pretty_option(*sub);
+  add_pretty_option(*sub, &opt->format);
   return [sub, opt]() { return sub->parsed() ? run(*opt) : -1; };
 }
 

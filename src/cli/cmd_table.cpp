@@ -104,7 +104,7 @@ Action setup_table(Command& app) {
   add_header_units_option(*sub, opt->header_units);
   add_output_option(*sub, opt->output, "Write the table");
   add_precision_option(*sub);
-  add_pretty_option(*sub);
+  add_pretty_option(*sub, &opt->format);
   return [sub, opt]() { return sub->parsed() ? run(*opt) : -1; };
 }
 

@@ -130,7 +130,7 @@ Action setup_terminal(Command& app) {
   sub->add_option("--gravity", opt->gravity, with_default("Gravity", "gravity"));
   sub->add_option("--format", opt->format, "json or csv")->check(one_of({"json", "csv"}));
   add_precision_option(*sub);
-  add_pretty_option(*sub);
+  add_pretty_option(*sub, &opt->format);
   return [sub, opt]() { return sub->parsed() ? run(*opt) : -1; };
 }
 

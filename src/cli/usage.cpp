@@ -133,9 +133,15 @@ std::optional<io::UnitSystem> header_units(bool flag, const std::string& format,
   return units.empty() ? io::UnitSystem::si : units.front();
 }
 
-void add_pretty_option(Command& app) {
+void add_pretty_option(Command& app, const std::string* format) {
   app.add_flag_function(
-      "--pretty", [](std::int64_t) { io::set_pretty_json(true); },
+      "--pretty",
+      [format](std::int64_t) {
+        if (format && *format != "json") {
+          throw io::InputError(fmt::format("--pretty: only with --format json, not {}", *format));
+        }
+        io::set_pretty_json(true);
+      },
       "JSON output indented, one key a line (a batch is then no longer JSON Lines)");
 }
 

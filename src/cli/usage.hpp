@@ -48,6 +48,9 @@ std::optional<io::UnitSystem> header_units(bool flag, const std::string& format,
                                            const std::vector<io::UnitSystem>& units);
 
 // --pretty on a subcommand with JSON output: indented JSON (io::set_pretty_json).
-void add_pretty_option(Command& app);
+// With `format` (the subcommand's --format, added before this option, so that
+// its value is set when --pretty's callback runs): InputError when it is not
+// json, as --header-units is refused with JSON (CSV has nothing to indent).
+void add_pretty_option(Command& app, const std::string* format = nullptr);
 
 }  // namespace traj::cli

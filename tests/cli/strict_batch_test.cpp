@@ -76,6 +76,10 @@ const Refused kRefused[] = {
      "traj run: --columns: give at least one column (leave the option out for every column), got \"\""},
     {"TableEmptyColumns", {"table", kGolf, "--every", "10", "--columns", ""},
      "traj table: --columns: give at least one column (leave the option out for every column), got \"\""},
+    // --pretty indents JSON; CSV has nothing to indent.
+    {"PrettyWithCsv", {"run", kGolf, "--pretty"}, "traj: --pretty: only with --format json, not csv"},
+    {"PrettyWithSweepCsv", {"sweep", kGolf, "--vary", "launch.angle=10", "--pretty"},
+     "traj: --pretty: only with --format json, not csv"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Cli, RefusedTest, ::testing::ValuesIn(kRefused),
