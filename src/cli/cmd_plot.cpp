@@ -49,6 +49,8 @@ int run_csv(const PlotOptions& o) {
     throw io::InputError("--csv: plot either a CSV or scenarios (files, --set), not both");
   }
   const io::CsvTable table = io::load_csv(o.csv);
+  // An empty picture would look like a flight that went nowhere.
+  if (table.rows.empty()) throw io::InputError(fmt::format("{}: a header and no rows: nothing to plot", io::clip(o.csv)));
   const std::string x = !o.x_column.empty() ? o.x_column : "x";
   const std::string y = !o.y_column.empty() ? o.y_column : (o.view == "top" ? "z" : "y");
   const std::string stem = o.csv == "-" ? "stdin" : std::filesystem::path(o.csv).stem().string();

@@ -145,6 +145,16 @@ TEST(StrictBatchTest, OutputNamingAnInputIsRefused) {
   EXPECT_EQ(read_all(shot), before);
 }
 
+TEST(StrictBatchTest, HeaderOnlyCsvIsNothingToPlot) {
+  Scratch t;
+  const std::filesystem::path csv = t.dir / "empty.csv";
+  std::ofstream(csv) << "t,x,y,z,vx,vy,vz,speed\n";
+  const RunResult r = run_traj({"plot", "--csv", csv.string()});
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_EQ(r.err, "traj: " + csv.string() + ": a header and no rows: nothing to plot\n");
+}
+
 TEST(StrictBatchTest, SamplesWithoutVariationWarn) {
   const RunResult r = run_traj({"montecarlo", kGolf, "--samples", "100"});
   EXPECT_EQ(r.rc, 0) << r.err;
