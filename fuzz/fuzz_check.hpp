@@ -1,6 +1,7 @@
 #pragma once
 // What every fuzz target shares: a loud failure (abort, so libFuzzer keeps
 // the input), and checks of the writers' promise that every number is finite.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -85,9 +86,11 @@ inline std::vector<std::string_view> split(std::string_view s, char sep) {
 // A CSV whose first `skip` fields of each row are text and the rest numbers:
 // same field count as the header, every number finite. A field may be empty
 // only if `allow_empty`, or if it is one of the last `optional_tail` fields.
-// Columns named in `optional` (by the header) may be empty in any case.
+// Columns named in `optional` (by the header) may be empty in any case; columns
+// named in `words` hold text (a trajectory's `event`: "liftoff", "apogee").
 inline void check_csv(const std::string& text, std::size_t skip, bool allow_empty,
-                      const std::vector<std::string_view>& optional = {}) {
+                      const std::vector<std::string_view>& optional = {},
+                      const std::vector<std::string_view>& words = {}) {
   check(!text.empty() && text.back() == '\n', "CSV output does not end with a newline");
   const auto rows = split(std::string_view(text).substr(0, text.size() - 1), '\n');
   const auto header = split(rows.front(), ',');
@@ -101,6 +104,7 @@ inline void check_csv(const std::string& text, std::size_t skip, bool allow_empt
     const auto fields = split(rows[r], ',');
     check(fields.size() == width, "CSV row width differs from the header", rows[r]);
     for (std::size_t i = skip; i < fields.size(); ++i) {
+      if (std::find(words.begin(), words.end(), header[i]) != words.end()) continue;
       const std::string f(fields[i]);
       if (f.empty()) {
         check(may_be_empty(i), "empty CSV number the run does not explain", rows[r]);

@@ -2,11 +2,13 @@
 // The solver is bounded (max_time, max_steps, row count) so one input stays
 // fast. Checks: no exception but io::InputError, every number written is
 // finite, and numbers are missing (JSON null, empty CSV field) only when the
-// run's status says why (non_finite).
+// run's status says why (non_finite), or, in the summary CSV, when the JSON
+// summary of the same run has no such number (a field the run does not have).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -45,6 +47,16 @@ void check_summary(const traj::Summary& s, std::string_view text) {
   check(std::isfinite(s.max_speed), "non-finite max_speed", text);
 }
 
+// The numbers of a JSON summary by the name of their CSV column: nested keys joined
+// with '_' ({"apex":{"height":..}} -> "apex_height").
+void numbers_by_column(const nlohmann::json& j, const std::string& prefix, std::set<std::string>& out) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string name = prefix.empty() ? it.key() : prefix + "_" + it.key();
+    if (it->is_object()) numbers_by_column(*it, name, out);
+    else if (it->is_number()) out.insert(name);
+  }
+}
+
 void run_one(traj::io::Scenario s, std::string_view text) {
   traj::SolverDef& sd = s.problem.solver;
   sd.max_steps = std::min(sd.max_steps, kMaxSteps);
@@ -70,7 +82,7 @@ void run_one(traj::io::Scenario s, std::string_view text) {
   traj::fuzz::check(!rows.empty(), "no trajectory row", text);
   check_summary(sum, text);
   const bool degraded = sum.status == traj::Status::non_finite;
-  traj::fuzz::check_csv(csv, 0, degraded);
+  traj::fuzz::check_csv(csv, 0, degraded, {}, {"event"});  // event: the word of a row at an event, else empty
 
   std::string json;
   traj::io::append_run_json(json, s, sum, rows);
@@ -80,18 +92,20 @@ void run_one(traj::io::Scenario s, std::string_view text) {
   s.name = "fuzz";  // a quoted name would need a real CSV reader; JSON already covers its escaping
   std::string summary_csv = traj::io::summary_csv_header();
   traj::io::append_summary_csv(summary_csv, s, sum);
-  // Empty without drag, spin or a rocket; the impact's without an impact, the apex's without an apex.
-  std::vector<std::string_view> optional{"terminal_velocity", "spin_factor",  "max_acceleration", "liftoff_time",
-                                         "burnout_time",      "burnout_speed", "burnout_altitude", "burnout_mass",
-                                         "total_impulse",     "max_mach"};
-  if (!sum.impact) {
-    for (std::string_view c : {"time_of_flight", "range", "impact_time", "impact_x", "impact_y", "impact_z", "impact_vx",
-                               "impact_vy", "impact_vz", "impact_speed", "impact_angle_deg"})
-      optional.push_back(c);
-  }
-  if (!sum.apex) {
-    for (std::string_view c : {"apex_time", "apex_height", "apex_x", "apex_z"}) optional.push_back(c);
-  }
+  // A summary CSV column is empty for a field the run does not have (no drag: no
+  // terminal_velocity; no impact: no impact_x). The same record in JSON says which:
+  // it leaves the field out or writes null. So the columns that may be empty are
+  // those with no number in the JSON summary ("apex_height" is apex.height), and no
+  // list here has to follow the summary's fields as they are added.
+  std::string summary_json;
+  traj::io::append_summary_json(summary_json, s, sum);
+  std::set<std::string> numbers;
+  numbers_by_column(nlohmann::json::parse(summary_json), "", numbers);
+  std::vector<std::string> absent;
+  const std::string header = traj::io::summary_csv_header();
+  for (std::string_view c : traj::fuzz::split(std::string_view(header).substr(0, header.find('\n')), ','))
+    if (!numbers.count(std::string(c))) absent.emplace_back(c);
+  const std::vector<std::string_view> optional(absent.begin(), absent.end());
   traj::fuzz::check_csv(summary_csv, 5, degraded, optional);
 }
 
