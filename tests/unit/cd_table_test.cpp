@@ -3,6 +3,7 @@
 // reproduces the correlation it was sampled from.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "traj/io/tables.hpp"
@@ -37,6 +38,26 @@ TEST(CdTableTest, MonotoneWithoutOvershoot) {
     EXPECT_GE(c, 0.09 - 1e-15);
     prev = c;
   }
+}
+
+TEST(CdTableTest, FlatIntervalStaysWithinItsRows) {
+  // Found by fuzz_cd_table (its input kept in tests/bad_inputs/tables/): two equal rows,
+  // 0.2487 at Re 2.9 and 3.0, whose cubic evaluated to 0.24870000000000003 between them.
+  const TableCd t = io::load_cd_table(TRAJ_SOURCE_DIR "/tests/bad_inputs/tables/flat_interval.csv");
+  ASSERT_GE(t.x.size(), 3u);
+  const double lo = *std::min_element(t.cd.begin(), t.cd.end());
+  const double hi = *std::max_element(t.cd.begin(), t.cd.end());
+  for (std::size_t i = 0; i + 1 < t.x.size(); ++i) {
+    for (int k = 0; k <= 64; ++k) {
+      const double x = t.x[i] + (t.x[i + 1] - t.x[i]) * k / 64.0;
+      const double c = t.at_x(x);
+      EXPECT_GE(c, std::min(t.cd[i], t.cd[i + 1])) << "x=" << x;  // exactly: no tolerance
+      EXPECT_LE(c, std::max(t.cd[i], t.cd[i + 1])) << "x=" << x;
+      EXPECT_GE(c, lo);
+      EXPECT_LE(c, hi);
+    }
+  }
+  EXPECT_EQ(t.at_x(0.5 * (t.x[0] + t.x[1])), 0.2487);  // the flat interval is flat
 }
 
 TEST(CdTableTest, ContinuousSlopeAtRows) {

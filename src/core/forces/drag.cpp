@@ -51,10 +51,13 @@ double TableCd::at_x(double v) const {
   const double h = x[i + 1] - x[i];
   const double w = (v - x[i]) / h;
   if (slope.size() != cd.size()) return cd[i] + w * (cd[i + 1] - cd[i]);  // not prepared: linear
-  // Cubic Hermite on [i, i+1] with the monotone slopes.
+  // Cubic Hermite on [i, i+1] with the monotone slopes. The cubic lies between the two
+  // rows, but its rounded value may not (on a flat interval, 0.2487 came out as
+  // 0.24870000000000003): held between them, as the interpolant promises.
   const double w2 = w * w, w3 = w2 * w;
-  return (2 * w3 - 3 * w2 + 1) * cd[i] + (w3 - 2 * w2 + w) * h * slope[i] + (-2 * w3 + 3 * w2) * cd[i + 1] +
-         (w3 - w2) * h * slope[i + 1];
+  const double c = (2 * w3 - 3 * w2 + 1) * cd[i] + (w3 - 2 * w2 + w) * h * slope[i] +
+                   (-2 * w3 + 3 * w2) * cd[i + 1] + (w3 - w2) * h * slope[i + 1];
+  return std::clamp(c, std::min(cd[i], cd[i + 1]), std::max(cd[i], cd[i + 1]));
 }
 
 double cd_at(const CdModel& model, double re, double mach) {
