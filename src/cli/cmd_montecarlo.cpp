@@ -238,6 +238,10 @@ struct Drawn {
 };
 
 int run(const McOptions& o) {
+  std::vector<std::string> inputs = o.input.files;
+  inputs.insert(inputs.end(), o.merge.begin(), o.merge.end());
+  refuse_overwriting_inputs(o.output, inputs, "-o");
+  refuse_overwriting_inputs(o.samples_out, inputs, "--samples-out");
   if (!o.merge.empty()) {
     if (!o.input.files.empty() || o.samples > 0) throw io::InputError("--merge takes only per-sample files");
     return merge(o);
@@ -248,8 +252,11 @@ int run(const McOptions& o) {
   std::vector<Uncertain> params;
   for (const std::string& s : o.normal) params.push_back(parse_uncertain(s, true));
   for (const std::string& s : o.uniform) params.push_back(parse_uncertain(s, false));
-  std::vector<std::string> paths;
-  for (const Uncertain& u : params) paths.push_back(u.path);
+  std::vector<std::string> paths, what;
+  for (const Uncertain& u : params) {
+    paths.push_back(u.path);
+    what.push_back(u.what);
+  }
   const Shard shard = parse_shard(o.shard);
   const std::uint64_t last = shard.end(o.samples);
   const std::uint64_t count = last - shard.begin(o.samples);
@@ -259,8 +266,12 @@ int run(const McOptions& o) {
                                      "for exact percentiles (40 bytes a sample)",
                                      o.samples, count, kMaxExactSamples));
   }
-  const io::Varier varier = load_varier(files.empty() ? "" : files[0], o.input, paths);
+  const io::Varier varier = load_varier(files.empty() ? "" : files[0], o.input, paths, what);
   for (std::size_t p = 0; p < params.size(); ++p) read_values(params[p], p, varier);
+  if (params.empty()) {  // a run, not an error; but every sample is the nominal scenario
+    fmt::print(stderr, "traj: warning: --samples {}: no --vary-normal or --vary-uniform, so every sample is the same "
+                       "scenario\n", o.samples);
+  }
   const io::Scenario& base = varier.base();
   const bool json_samples = o.samples_format == "json";
   // Both outputs open before any sample is drawn: an unwritable -o fails

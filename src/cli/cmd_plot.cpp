@@ -49,6 +49,8 @@ int run_csv(const PlotOptions& o) {
     throw io::InputError("--csv: plot either a CSV or scenarios (files, --set), not both");
   }
   const io::CsvTable table = io::load_csv(o.csv);
+  // An empty picture would look like a flight that went nowhere.
+  if (table.rows.empty()) throw io::InputError(fmt::format("{}: a header and no rows: nothing to plot", io::clip(o.csv)));
   const std::string x = !o.x_column.empty() ? o.x_column : "x";
   const std::string y = !o.y_column.empty() ? o.y_column : (o.view == "top" ? "z" : "y");
   const std::string stem = o.csv == "-" ? "stdin" : std::filesystem::path(o.csv).stem().string();
@@ -71,7 +73,8 @@ constexpr std::size_t kMaxCurves = 1000;
 std::vector<io::Scenario> sweep_scenarios(const PlotOptions& o) {
   const std::vector<std::string> files = o.input.sources();
   if (files.size() > 1) throw io::InputError("plot --vary takes one scenario file");
-  const io::Varier varier = load_varier(files.empty() ? "" : files[0], o.input, varied_paths(o.vary));
+  const io::Varier varier = load_varier(files.empty() ? "" : files[0], o.input, varied_paths(o.vary),
+                                         vary_options(o.vary));
   const Grid grid(o.vary, varier);
   if (grid.size() > kMaxCurves) {
     throw io::InputError(fmt::format("plot --vary: {} curves; at most {} fit in one picture", grid.size(), kMaxCurves));
@@ -90,6 +93,9 @@ std::vector<io::Scenario> sweep_scenarios(const PlotOptions& o) {
 }
 
 int run(const PlotOptions& o) {
+  std::vector<std::string> inputs = o.input.files;
+  inputs.push_back(o.csv);
+  refuse_overwriting_inputs(o.output, inputs, "-o");
   if (!o.csv.empty()) return run_csv(o);
   const io::TrajectoryColumn& xc = column(!o.x_column.empty() ? o.x_column : "x");
   const io::TrajectoryColumn& yc = column(!o.y_column.empty() ? o.y_column : (o.view == "top" ? "z" : "y"));

@@ -23,6 +23,7 @@ struct RunOptions {
 };
 
 int run(const RunOptions& o) {
+  refuse_overwriting_inputs(o.output, o.input.files, "-o");
   const auto scenarios = o.input.load();
   for (const auto& s : scenarios) {  // refuse billions of rows before computing any
     const char* origin = o.interval > 0.0   ? "--interval"
@@ -76,11 +77,12 @@ Action setup_run(Command& app) {
   sub->add_option("--format", opt->format, "csv or json")->check(one_of({"csv", "json"}));
   sub->add_option("--columns", opt->columns,
                   "Only these columns, in this order: t,x,y (CSV header and JSON rows; scenario and event too)")
-      ->type_name("LIST");
+      ->type_name("LIST")
+      ->check(column_list());
   add_header_units_option(*sub, opt->header_units);
   add_output_option(*sub, opt->output, "Write the trajectory");
   add_precision_option(*sub);
-  add_pretty_option(*sub);
+  add_pretty_option(*sub, &opt->format);
   return [sub, opt]() { return sub->parsed() ? run(*opt) : -1; };
 }
 

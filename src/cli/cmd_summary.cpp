@@ -50,6 +50,7 @@ struct Result {
 };
 
 int run(const SummaryOptions& o) {
+  refuse_overwriting_inputs(o.output, o.input.files, "-o");
   const std::vector<io::Override> overrides = o.input.overrides();
   const std::vector<std::string> files = o.input.sources();
   const bool csv = o.format == "csv";
@@ -210,7 +211,7 @@ Action setup_summary(Command& app) {
   add_output_option(*sub, opt->output, "Write the summaries");
   add_jobs_option(*sub, opt->jobs);
   add_precision_option(*sub);
-  add_pretty_option(*sub);
+  add_pretty_option(*sub, &opt->format);
   return [sub, opt]() { return sub->parsed() ? run(*opt) : -1; };
 }
 

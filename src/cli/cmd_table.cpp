@@ -35,6 +35,7 @@ struct TableOptions {
 std::string in_unit(double m, const io::TableDistance& u) { return fmt::format("{:g} {}", m / u.per_unit, u.unit); }
 
 int run(const TableOptions& o) {
+  refuse_overwriting_inputs(o.output, o.input.files, "-o");
   const auto scenarios = o.input.load();
   if (scenarios.size() != 1) throw io::InputError("table takes one scenario");
   const io::Scenario& s = scenarios[0];
@@ -98,11 +99,12 @@ Action setup_table(Command& app) {
   sub->add_option("--to", opt->to, "Last row (default: the end of the flight)")->type_name("LENGTH");
   sub->add_option("--format", opt->format, "csv or json")->check(one_of({"csv", "json"}));
   sub->add_option("--columns", opt->columns, "Only these columns, in this order: x,drop_moa,windage_moa (CSV and JSON)")
-      ->type_name("LIST");
+      ->type_name("LIST")
+      ->check(column_list());
   add_header_units_option(*sub, opt->header_units);
   add_output_option(*sub, opt->output, "Write the table");
   add_precision_option(*sub);
-  add_pretty_option(*sub);
+  add_pretty_option(*sub, &opt->format);
   return [sub, opt]() { return sub->parsed() ? run(*opt) : -1; };
 }
 

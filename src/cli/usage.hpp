@@ -26,6 +26,8 @@ Action setup_help(Command& app);
 // Validators whose messages read as traj's own (CLI11 puts "--name: " before them):
 // a value among `names` ("must be one of csv, json, got \"xml\"; did you mean ...").
 Check one_of(std::vector<std::string> names);
+// A list of columns: not empty ("--columns \"$COLS\"" with COLS unset is a slip, not "every column").
+Check column_list();
 // A whole number min..max, digits only.
 Check whole_number(std::uint64_t min, std::uint64_t max);
 // Option `name`'s quantity of dimension `d`, > 0: "0.5 ms", "0.5ms" or a bare
@@ -46,6 +48,9 @@ std::optional<io::UnitSystem> header_units(bool flag, const std::string& format,
                                            const std::vector<io::UnitSystem>& units);
 
 // --pretty on a subcommand with JSON output: indented JSON (io::set_pretty_json).
-void add_pretty_option(Command& app);
+// With `format` (the subcommand's --format, added before this option, so that
+// its value is set when --pretty's callback runs): InputError when it is not
+// json, as --header-units is refused with JSON (CSV has nothing to indent).
+void add_pretty_option(Command& app, const std::string* format = nullptr);
 
 }  // namespace traj::cli
