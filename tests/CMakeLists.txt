@@ -21,6 +21,18 @@ function(traj_test name)
     TRAJ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     TRAJ_SHARED_DIR="${TRAJ_SHARED_DIR}")
   traj_warnings(${name})
+  # The system headers nearly every test file includes (GoogleTest, Eigen through
+  # traj/vec.hpp, the standard library's), parsed once per test executable
+  # rather than once per file: both of .ci/run's builds compile every test.
+  target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <Eigen/Core> <algorithm> <cmath> <filesystem> <fstream>
+                            <functional> <numbers> <optional> <sstream> <string> <string_view> <vector>)
+  # With the standard headers precompiled, GCC 12 at -O3 no longer treats what it
+  # inlines from libstdc++'s char_traits as system-header code and reports its
+  # known false -Warray-bounds / -Wstringop-overflow there (in 3 of the test
+  # files). The tests only: the product's own files keep both warnings.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${name} PRIVATE -Wno-array-bounds -Wno-stringop-overflow)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${arg_TIMEOUT})
 endfunction()
 
