@@ -12,18 +12,12 @@
 #include <string_view>
 #include <vector>
 
+#include "overload.hpp"
 #include "scenario_table.hpp"
 
 namespace traj::io::detail {
 
 namespace {
-
-template <class... F>
-struct Overload : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overload(F...) -> Overload<F...>;  // clang 14 (the fuzz build) deduces no aggregate
 
 std::vector<std::string_view> split(std::string_view path) {
   std::vector<std::string_view> parts;

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "overload.hpp"
 #include "scenario_table.hpp"
 #include "traj/io/error.hpp"
 #include "traj/io/tables.hpp"
@@ -16,13 +17,6 @@
 namespace traj::io::detail {
 
 namespace {
-
-template <class... F>
-struct Overload : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overload(F...) -> Overload<F...>;  // clang 14 (the fuzz build) deduces no aggregate
 
 std::string resolve(const SourceInfo& src, const std::string& rel) {
   const std::filesystem::path p(rel);
