@@ -17,6 +17,7 @@ using StateVec = Eigen::Matrix<double, 8, 1>;
 inline Vec3 position(const StateVec& s) { return s.segment<3>(0); }
 inline Vec3 velocity(const StateVec& s) { return s.segment<3>(3); }
 inline double mass(const StateVec& s) { return s[6]; }
+inline void set_mass(StateVec& s, double m) { s[6] = m; }
 
 inline StateVec make_state(const Vec3& r, const Vec3& v, double m) {
   StateVec s;

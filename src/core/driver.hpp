@@ -16,7 +16,7 @@
 // A fixed-step method accepts every step (error 0) and steps by solver.dt; its
 // dense output is the cubic Hermite through the step's ends.
 //
-// The observer (tracker.hpp) receives each accepted step with a callable that
+// The observer (observer.hpp) receives each accepted step with a callable that
 // builds its dense output on demand, and places every event inside the step
 // on it; it says when the run is over.
 #include <algorithm>

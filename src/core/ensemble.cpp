@@ -1,6 +1,6 @@
 // Ensembles in SIMD lanes: kLanes trajectories advance together, one
 // stepper attempt for all of them (integrators/dop853.hpp on LaneState, the
-// right-hand side LaneSystem: force_model.hpp), and each lane runs its own DriveLoop and Tracker
+// right-hand side LaneSystem: force_model.hpp), and each lane runs its own DriveLoop and FlightObserver
 // around the attempt, exactly as drive() does for one trajectory: its own
 // step size, acceptance, events on its own dense output. A lane whose run
 // ends takes the next problem at once, so no lane waits for the slowest.
@@ -15,7 +15,7 @@
 #include "force_model.hpp"
 #include "integrators/dop853.hpp"
 #include "solve_detail.hpp"
-#include "tracker.hpp"
+#include "observer.hpp"
 #include "traj/solve.hpp"
 
 namespace traj {
@@ -72,8 +72,8 @@ struct Lane {
   std::size_t index = 0;
   const Problem* p = nullptr;
   System* sys = nullptr;  // solve_many's, alive for the whole run
-  std::optional<Tracker> tracker;
-  std::optional<DriveLoop<Dop853, Tracker>> loop;
+  std::optional<FlightObserver> tracker;
+  std::optional<DriveLoop<Dop853, FlightObserver>> loop;
   Dop853 one;  // this lane's stages, for the dense output of its step
   bool active = false;
 };
@@ -95,7 +95,7 @@ class Lanes8 {
       for (int l = 0; l < kLanes; ++l) {
         Lane& ln = lanes_[l];
         if (!ln.active) continue;
-        DriveLoop<Dop853, Tracker>& loop = *ln.loop;
+        DriveLoop<Dop853, FlightObserver>& loop = *ln.loop;
         const StateVec x1 = x1_.lane(l), k_end = k13_.lane(l);
         const double t = loop.t(), hs = loop.hs();
         loop.after(en[l], x1, k_end, [&](DenseSegment& seg) {
@@ -142,7 +142,7 @@ class Lanes8 {
 
   // The lane's next step into the lanes.
   void load(int l) {
-    const DriveLoop<Dop853, Tracker>& loop = *lanes_[l].loop;
+    const DriveLoop<Dop853, FlightObserver>& loop = *lanes_[l].loop;
     t_.set(l, loop.t());
     h_.set(l, loop.hs());
     lim_.set(l, loop.on_breakpoint() ? loop.limit() : std::numeric_limits<double>::infinity());

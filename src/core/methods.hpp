@@ -9,18 +9,18 @@
 #include "integrators/euler.hpp"
 #include "integrators/fixed_step.hpp"
 #include "integrators/rk4.hpp"
-#include "tracker.hpp"
+#include "observer.hpp"
 #include "traj/problem.hpp"
 
 namespace traj {
 
-extern template DriveCounts drive<Dopri5, Tracker>(const Problem&, const System&, Tracker&);
-extern template DriveCounts drive<Dop853, Tracker>(const Problem&, const System&, Tracker&);
-extern template DriveCounts drive<FixedStep<Rk4>, Tracker>(const Problem&, const System&, Tracker&);
-extern template DriveCounts drive<FixedStep<Euler>, Tracker>(const Problem&, const System&, Tracker&);
+extern template DriveCounts drive<Dopri5, FlightObserver>(const Problem&, const System&, FlightObserver&);
+extern template DriveCounts drive<Dop853, FlightObserver>(const Problem&, const System&, FlightObserver&);
+extern template DriveCounts drive<FixedStep<Rk4>, FlightObserver>(const Problem&, const System&, FlightObserver&);
+extern template DriveCounts drive<FixedStep<Euler>, FlightObserver>(const Problem&, const System&, FlightObserver&);
 
 // Integrates p with its solver.method (the one dispatch over the closed set of methods).
-inline DriveCounts drive_method(const Problem& p, const System& sys, Tracker& tr) {
+inline DriveCounts drive_method(const Problem& p, const System& sys, FlightObserver& tr) {
   switch (p.solver.method) {
     case Method::dopri5: return drive<Dopri5>(p, sys, tr);
     case Method::dop853: return drive<Dop853>(p, sys, tr);

@@ -6,7 +6,7 @@
 #include "force_model.hpp"
 #include "methods.hpp"
 #include "solve_detail.hpp"
-#include "tracker.hpp"
+#include "observer.hpp"
 #include "traj/flight_time.hpp"
 #include "traj/spin_drift.hpp"
 #include "traj/terminal.hpp"
@@ -113,7 +113,7 @@ Summary integrate(const Problem& p, double interval, const SampleSink& sink, con
                   const DownrangeSink& rows) {
   System sys(p);  // the tracker switches recovery devices on
   const StateVec x0 = make_state(p.launch.position, p.launch.velocity, p.body.mass);
-  Tracker tr(p, sys, interval, sink, x0, grid, rows);
+  FlightObserver tr(p, sys, interval, sink, x0, grid, rows);
   const DriveCounts n = drive_method(p, sys, tr);
   Summary s = std::move(tr.summary());
   complete_numeric(p, n, s);

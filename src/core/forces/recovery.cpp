@@ -31,3 +31,35 @@ void RecoveryForce::apply(const ForceInputs& in, ForceSum& sum, Diagnostics* dia
 }
 
 }  // namespace traj
+
+namespace traj {
+
+std::vector<EventDef> recovery_events(const std::vector<RecoveryDevice>& devices) {
+  std::vector<EventDef> out;
+  // The triggers located inside the step (apogee, descending through an altitude): a deployment `delay` later.
+  for (std::size_t i = 0; i < devices.size(); ++i) {
+    const RecoveryDevice& d = devices[i];
+    if (d.kind != DeployKind::apogee && d.kind != DeployKind::altitude) continue;
+    EventDef e;
+    e.name = "trigger:" + d.name;
+    if (d.kind == DeployKind::apogee) {
+      e.g = WithEvent{"apogee"};
+    } else {
+      e.g = StateLevel{1, d.altitude};  // the altitude, y
+      e.direction = Crossing::falling;
+    }
+    e.action = DeployDevice{i, d.delay};
+    e.listed = false;
+    out.push_back(std::move(e));
+  }
+  for (std::size_t i = 0; i < devices.size(); ++i) {
+    EventDef e;
+    e.name = "deploy:" + devices[i].name;
+    e.g = AtDeployment{i};
+    e.list_missing = true;
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+}  // namespace traj

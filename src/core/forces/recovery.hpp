@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "event_def.hpp"
 #include "forces/drag.hpp"
 #include "forces/force.hpp"
 #include "traj/forces/recovery.hpp"
@@ -32,5 +33,11 @@ class RecoveryForce {
   std::vector<double> at_;  // s, deployment time (infinity: not yet)
   std::optional<DragForce> body_;
 };
+
+// The devices' events (event_def.hpp): each trigger located inside the
+// step (apogee, descending through its altitude) deploys its device `delay`
+// later (a mode change); "deploy:NAME" when each deploys (a time or the
+// ejection: from the start).
+std::vector<EventDef> recovery_events(const std::vector<RecoveryDevice>& devices);
 
 }  // namespace traj

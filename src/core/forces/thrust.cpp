@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <string_view>
 
 #include "events.hpp"
 #include "force_model.hpp"
@@ -204,6 +206,82 @@ void add_rocket(const Problem& p, std::vector<ForceModel>& forces, std::vector<d
   g.liftoff = on_pad ? liftoff_time(r.stages.front(), p.body.mass, p.gravity, d) : 0.0;
   if (g.liftoff > 0.0 && g.liftoff < kNever) breakpoints.push_back(g.liftoff);
   if (g.rail_length > 0.0 || g.liftoff > 0.0) guide = g;
+}
+
+}  // namespace traj
+
+namespace traj {
+
+namespace {
+
+std::string stage_event(std::string_view what, std::size_t i) { return std::string(what) + ":" + std::to_string(i + 1); }
+
+}  // namespace
+
+RocketSummary rocket_summary(const RocketDef& def, const LaunchGuide* guide, const StateVec& x0) {
+  RocketSummary r;
+  r.total_impulse = total_impulse(def);
+  r.propellant_mass = total_propellant(def);
+  r.stages.resize(def.stages.size());
+  r.stages[0].ignition = EventPoint{0.0, x0};
+  const double held = guide ? guide->liftoff : 0.0;
+  if (held < kNever) r.liftoff_time = held;
+  return r;
+}
+
+std::vector<EventDef> rocket_events(const RocketDef& def, const LaunchGuide* guide, double ejection) {
+  std::vector<EventDef> out;
+  const double held = guide ? guide->liftoff : 0.0;  // s, on the pad before this (kNever: it never lifts off)
+  if (guide && guide->rail_length > 0.0) {
+    EventDef e;
+    e.name = "rail_exit";
+    const LaunchGuide g = *guide;
+    e.g = StateFunction{[g](const StateVec& x) { return (position(x) - g.origin).dot(g.direction) - g.rail_length; }};
+    e.direction = Crossing::rising;
+    e.action = LeaveRail{};
+    e.record = [](Summary& s, const Occurrence& o) { s.rocket->rail_exit = EventPoint{o.t, o.x}; };
+    out.push_back(std::move(e));
+  }
+  EventDef liftoff;
+  liftoff.name = "liftoff";
+  liftoff.g = AtTime{held};  // 0: at the launch
+  out.push_back(std::move(liftoff));
+  // Each stage's burnout and the next one's ignition, where the spent stage drops off: breakpoints.
+  // One stage: "burnout"; several: burnout:N, separation:N (stage N drops off), ignition:N.
+  const std::vector<StageClock> clock = stage_clock(def);
+  const std::size_t n = clock.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    EventDef burnout;
+    burnout.name = n == 1 ? std::string("burnout") : stage_event("burnout", i);
+    burnout.g = AtTime{clock[i].burnout};
+    if (i == 0 && held == kNever) burnout.terminal = Status::no_liftoff;  // it burnt out on the pad
+    const bool last = i + 1 == n;
+    burnout.record = [i, last](Summary& s, const Occurrence& o) {
+      s.rocket->stages[i].burnout = EventPoint{o.t, o.x};
+      if (last) s.rocket->burnout = s.rocket->stages[i].burnout;
+    };
+    out.push_back(std::move(burnout));
+    if (last) break;
+    EventDef sep;
+    sep.name = stage_event("separation", i);
+    sep.g = AtTime{clock[i + 1].ignition};
+    sep.action = DropMass{def.stages[i].dropped_mass};  // the state jumps: the step is cut here
+    sep.record = [i](Summary& s, const Occurrence& o) { s.rocket->stages[i].separation = EventPoint{o.t, o.x}; };
+    out.push_back(std::move(sep));
+    EventDef ignition;
+    ignition.name = stage_event("ignition", i + 1);
+    ignition.g = AtTime{clock[i + 1].ignition};
+    ignition.list_missing = true;
+    ignition.record = [i](Summary& s, const Occurrence& o) { s.rocket->stages[i + 1].ignition = EventPoint{o.t, o.x}; };
+    out.push_back(std::move(ignition));
+  }
+  if (ejection < kNever) {
+    EventDef e;
+    e.name = "ejection";
+    e.g = AtTime{ejection};
+    out.push_back(std::move(e));
+  }
+  return out;
 }
 
 }  // namespace traj

@@ -1,6 +1,9 @@
 #pragma once
 // The thrust model and the launch guide (definitions: include/traj/forces/thrust.hpp).
 // Private to the core.
+#include <vector>
+
+#include "event_def.hpp"
 #include "forces/force.hpp"
 #include "traj/forces/thrust.hpp"
 #include "traj/result.hpp"
@@ -49,5 +52,14 @@ struct LaunchGuide {
   bool on_rail(const Vec3& r) const { return (r - origin).dot(direction) < rail_length; }
   void constrain(double t, const Vec3& r, Vec3& accel, Vec3& vel_rate) const;
 };
+
+// The rocket's summary at launch: totals, stage 1 ignited, the liftoff time.
+RocketSummary rocket_summary(const RocketDef& def, const LaunchGuide* guide, const StateVec& x0);
+
+// The rocket's events (event_def.hpp): leaving the rail (a mode change),
+// liftoff, each stage's burnout, separation (a jump: the stage's dropped
+// mass) and the next one's ignition, the ejection (kNever: none). A first
+// stage that burns out on the pad ends the run (no_liftoff).
+std::vector<EventDef> rocket_events(const RocketDef& def, const LaunchGuide* guide, double ejection);
 
 }  // namespace traj

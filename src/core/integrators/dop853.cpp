@@ -3,6 +3,6 @@
 
 namespace traj {
 
-template DriveCounts drive<Dop853, Tracker>(const Problem&, const System&, Tracker&);
+template DriveCounts drive<Dop853, FlightObserver>(const Problem&, const System&, FlightObserver&);
 
 }  // namespace traj

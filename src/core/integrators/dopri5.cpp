@@ -3,6 +3,6 @@
 
 namespace traj {
 
-template DriveCounts drive<Dopri5, Tracker>(const Problem&, const System&, Tracker&);
+template DriveCounts drive<Dopri5, FlightObserver>(const Problem&, const System&, FlightObserver&);
 
 }  // namespace traj

@@ -3,6 +3,6 @@
 
 namespace traj {
 
-template DriveCounts drive<FixedStep<Euler>, Tracker>(const Problem&, const System&, Tracker&);
+template DriveCounts drive<FixedStep<Euler>, FlightObserver>(const Problem&, const System&, FlightObserver&);
 
 }  // namespace traj

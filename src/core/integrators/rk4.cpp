@@ -3,6 +3,6 @@
 
 namespace traj {
 
-template DriveCounts drive<FixedStep<Rk4>, Tracker>(const Problem&, const System&, Tracker&);
+template DriveCounts drive<FixedStep<Rk4>, FlightObserver>(const Problem&, const System&, FlightObserver&);
 
 }  // namespace traj

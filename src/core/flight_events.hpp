@@ -1,0 +1,23 @@
+#pragma once
+// The events of every flight, as data (event_def.hpp): the apex, the
+// target plane and the ground below it, and the downrange rows. Private to the core.
+#include <vector>
+
+#include "event_def.hpp"
+#include "force_model.hpp"
+#include "traj/problem.hpp"
+#include "traj/solve.hpp"
+
+namespace traj {
+
+// The apex ("apogee": vy falling through 0; the summary keeps the highest of
+// several), the target plane (impact) and, below a higher target plane, the ground.
+std::vector<EventDef> flight_events(const Problem& p);
+
+// The downrange rows: horizontal distances k * every from x0 along the
+// azimuth, each a row of `rows`; the last one asked for (a finite `to`) ends the run.
+// None when `rows` is empty or every is not > 0.
+std::vector<EventDef> downrange_events(const Problem& p, const System& sys, const StateVec& x0,
+                                       const DownrangeGrid& grid, const DownrangeSink& rows);
+
+}  // namespace traj
