@@ -150,7 +150,7 @@ class DriveLoop {
       return seg_;
     };
     ++steps_;
-    done_ = observer_.step(t_, t1, x_, x1, k_end, dense);
+    done_ = observer_.step(t_, t1, x_, k1_, x1, k_end, dense);
     x_ = x1;  // the step's start is no longer needed (the dense output is built by now, if at all)
     // An event inside the step that changed the system (a deployment) ends the step on it, at (t1, x_).
     const bool cut = !done_ && observer_.cut(t1, x_);

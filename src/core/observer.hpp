@@ -44,17 +44,18 @@ class FlightObserver {
     return why.has_value();
   }
 
-  // Processes one accepted step from (t0, x0) to (t1, x1), f1 = f(t1, x1);
+  // Processes one accepted step from (t0, x0), f0 = f(t0, x0), to (t1, x1), f1 = f(t1, x1);
   // returns true when the run has ended. `dense()` returns the step's dense
   // output (a const DenseSegment&); it is called only when an event or an
   // output sample falls inside the step, since building it has a cost
   // (DOP853: three more evaluations of the system). Forced inline into the
   // driver's loop, its only caller.
   template <class Dense>
-  [[gnu::always_inline]] inline bool step(double t0, double t1, const StateVec& x0, const StateVec& x1,
-                                          const StateVec& f1, Dense&& dense) {
+  [[gnu::always_inline]] inline bool step(double t0, double t1, const StateVec& x0, const StateVec& f0,
+                                          const StateVec& x1, const StateVec& f1, Dense&& dense) {
     const EventFinder::Outcome out = finder_.step(t0, t1, x0, x1, f1, dense);
-    if (!out.located) extremes_.step_end(*out.x1, *out.f1);
+    // Up to the step's end (a cut ends it early); a step that ends the run on a located event counts only at its end.
+    if (!out.located) extremes_.step(t0, out.t_end, x0, f0, *out.x1, *out.f1, dense);
     const double jt = finder_.jump_time();
     for (const EventFinder::Listed& e : finder_.listed()) {
       if (event_rows_) {

@@ -46,7 +46,8 @@ class TestObserver {
   TestObserver(std::vector<EventDef> defs, System& sys) : finder_(std::move(defs), sys, s_) {}
   bool starts_on_target() { return false; }
   template <class Dense>
-  bool step(double t0, double t1, const StateVec& x0, const StateVec& x1, const StateVec& f1, Dense&& dense) {
+  bool step(double t0, double t1, const StateVec& x0, const StateVec&, const StateVec& x1, const StateVec& f1,
+            Dense&& dense) {
     const EventFinder::Outcome out = finder_.step(t0, t1, x0, x1, f1, dense);
     for (const EventFinder::Listed& e : finder_.listed()) s_.events.push_back({*e.name, EventPoint{e.t, e.x}});
     if (out.ended) finish(*out.ended, out.t_end, out.x_end);
