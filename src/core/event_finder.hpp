@@ -105,7 +105,7 @@ class EventFinder {
     if (held) return std::nullopt;
     for (std::size_t i : planes_) {
       const EventDef& e = defs_[i];
-      const StateLevel& lv = std::get<StateLevel>(e.g);
+      const StateLevel& lv = *std::get_if<StateLevel>(&e.g);
       if (lv.component >= 3 || x0[lv.component] != lv.level) continue;
       const int rate = lv.component + 3;  // d/dt of a position component: its velocity component
       const double v = x0[rate];
@@ -142,7 +142,7 @@ class EventFinder {
       }
       if (trig == kNever) continue;
       occur(i, Occurrence{trig, StateVec::Zero()});
-      const DeployDevice& d = std::get<DeployDevice>(e.action);
+      const DeployDevice& d = *std::get_if<DeployDevice>(&e.action);
       const double at = trig + d.delay;
       deploy_at_[d.device] = at;
       if (at <= t1_full) {
@@ -177,7 +177,7 @@ class EventFinder {
         if (part == 1 && mid == kNever) break;
         for (std::size_t i : planes_) {
           const EventDef& e = defs_[i];
-          const int c = std::get<StateLevel>(e.g).component;
+          const int c = std::get_if<StateLevel>(&e.g)->component;
           const double ya = part == 0 ? x0[c] : dense().at(a, c);
           const double yb = b == t1 ? x1[c] : dense().at(b, c);
           if (crosses(e, ya, yb)) {
@@ -208,7 +208,7 @@ class EventFinder {
     if (hit != kNone) {
       const EventDef& e = defs_[hit];
       StateVec xh = t_hit == t1 ? x1 : dense().at(t_hit);
-      const StateLevel& lv = std::get<StateLevel>(e.g);
+      const StateLevel& lv = *std::get_if<StateLevel>(&e.g);
       if (e.snap) xh[lv.component] = lv.level;  // on the plane, without interpolation residue
       occur(hit, Occurrence{t_hit, xh});
       out.ended = e.terminal;
@@ -269,7 +269,7 @@ class EventFinder {
       const EventDef& e = defs_[i];
       if (!e.list_missing) continue;
       const bool happened = std::holds_alternative<AtDeployment>(e.g)
-                                ? deploy_at_[std::get<AtDeployment>(e.g).device] <= t
+                                ? deploy_at_[std::get_if<AtDeployment>(&e.g)->device] <= t
                                 : static_cast<bool>(occurred_[i]);
       if (!happened) out.push_back(&e.name);
     }
@@ -287,19 +287,19 @@ class EventFinder {
     return c == Crossing::falling ? falling : c == Crossing::rising ? rising : falling || rising;
   }
   static bool crosses(const EventDef& e, double ya, double yb) {
-    const double level = std::get<StateLevel>(e.g).level;
+    const double level = std::get_if<StateLevel>(&e.g)->level;
     // ya > level, not ya - level > 0: the same comparisons as before events were data.
     const bool falling = ya > level && yb <= level, rising = ya < level && yb >= level;
     return e.direction == Crossing::falling ? falling : e.direction == Crossing::rising ? rising : falling || rising;
   }
   static bool crosses(const EventDef& e, const StateVec& xa, const StateVec& xb) {
-    const int c = std::get<StateLevel>(e.g).component;
+    const int c = std::get_if<StateLevel>(&e.g)->component;
     return crosses(e, xa[c], xb[c]);
   }
 
   template <class Dense>
   static double locate_level(const EventDef& e, Dense& dense, double a, double b) {
-    const StateLevel& lv = std::get<StateLevel>(e.g);
+    const StateLevel& lv = *std::get_if<StateLevel>(&e.g);
     return locate_crossing(dense(), lv.component, lv.level, a, b, kEventTol);
   }
 
@@ -307,7 +307,7 @@ class EventFinder {
   template <class Dense>
   double find_level(const EventDef& e, Dense& dense, double t0, double t1, const StateVec& x0, const StateVec& x1,
                     double split) const {
-    const int c = std::get<StateLevel>(e.g).component;
+    const int c = std::get_if<StateLevel>(&e.g)->component;
     if (split <= t1) {
       const double ys = dense().at(split, c);
       if (crosses(e, x0[c], ys)) return locate_level(e, dense, t0, split);
@@ -323,7 +323,7 @@ class EventFinder {
     const EventDef& e = defs_[i];
     double t = kNever;
     if (std::holds_alternative<StateLevel>(e.g)) {  // each crossing, on either side of the split
-      const int c = std::get<StateLevel>(e.g).component;
+      const int c = std::get_if<StateLevel>(&e.g)->component;
       const double mid = split_t_ < t1 ? split_t_ : kNever;
       bool any = false;
       double a = t0;
@@ -374,7 +374,7 @@ class EventFinder {
   bool repeat_levels(Dense& dense, double t0, const StateVec& x0, double t_end, const StateVec& xe, double* t_last,
                      StateVec* x_last) {
     const EventDef& e = defs_[rows_];
-    const DistanceAlong& da = std::get<DistanceAlong>(e.g);
+    const DistanceAlong& da = *std::get_if<DistanceAlong>(&e.g);
     const Vec3& o = da.origin;
     const Vec3& dir = da.direction;
     const auto along = [&](const StateVec& x) { return (x[0] - o[0]) * dir.x() + (x[2] - o[2]) * dir.z(); };
@@ -425,6 +425,8 @@ class EventFinder {
     sys_.deploy(d, deploy_at_[d]);
   }
 
+  // The lists below hold each definition by its form (the constructor sorts
+  // them), so a get_if on a definition of a list never fails.
   std::vector<EventDef> defs_;
   System& sys_;
   Summary& s_;
