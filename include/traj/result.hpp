@@ -51,7 +51,7 @@ struct SpentStage {
   double mass = 0.0;                  // kg, what it took with it
   Status status = Status::impact;     // how its run ended (impact: it landed on the target plane)
   std::optional<EventPoint> landing;  // on the target plane, or on the ground below a higher one (none: it did not land)
-  std::optional<double> drift;        // m, horizontal distance of the landing from the rocket's launch point
+  std::optional<double> distance;     // m, horizontal distance of the landing from the rocket's launch point
 };
 
 // Rocket events (numeric solver, rocket on).
@@ -83,9 +83,13 @@ struct FlightEvent {
 //   apex: the highest point where the vertical speed crossed zero from + to -.
 //     A body launched level or downward that never rises, or a run stopped
 //     while still climbing, has none.
+// Which solver produced a summary: the closed form (gravity only) or the
+// integrator. Its text ("analytic", "numeric") is io's.
+enum class SolverKind { analytic, numeric };
+
 struct Summary {
   Status status = Status::impact;
-  std::string_view solver = "analytic";  // "analytic" or "numeric"
+  SolverKind solver = SolverKind::analytic;
   std::optional<double> time_of_flight;  // s, launch to impact
   std::optional<double> range;           // m, horizontal distance launch -> impact
   std::optional<EventPoint> apex;        // highest point where vy turned from + to -

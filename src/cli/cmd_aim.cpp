@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
-#include <numbers>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -16,13 +16,11 @@
 #include "traj/aim.hpp"
 #include "traj/io/error.hpp"
 #include "traj/io/parameters.hpp"
-#include "traj/io/writers.hpp"
+#include "traj/io/answers.hpp"
 
 namespace traj::cli {
 
 namespace {
-
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 struct AimCliOptions {
   ScenarioInput input;
@@ -60,78 +58,23 @@ AimTarget parse_target(const std::string& text, const io::Scenario& s) {
   return t;
 }
 
-// time_of_flight, impact {x, y, z, speed, angle_deg}, apex_height: the flight that answers
-// (it has an impact: the core returns only flights that reach the target plane). apex_height
-// is null for a shot that never rises (aimed level or down at a lower target).
-void impact_fields(io::JsonWriter& j, const io::Scenario& s, const Summary& f) {
-  const auto len = [&](double m) { return io::from_si(m, io::Dim::length, s.units); };
-  const EventPoint& hit = f.impact.value_or(f.final_state);
-  j.field("time_of_flight", f.time_of_flight);
-  j.key("impact").begin_object();
-  j.field("x", len(hit.x[0]));
-  j.field("y", len(hit.x[1]));
-  j.field("z", len(hit.x[2]));
-  j.field("speed", io::from_si(velocity(hit.x).norm(), io::Dim::speed, s.units));
-  j.field("angle_deg", impact_angle_deg(velocity(hit.x)));
-  j.end_object();
-  j.field("apex_height", f.apex ? std::optional<double>(len(f.apex->x[1])) : std::nullopt);
-}
-
-// A length for a message: 0.1 resolution, or 4 digits when far beyond any range (1e+20).
-std::string readable(double v) {
-  if (!std::isfinite(v)) return "over 1.8e+308";  // hypot(1e308, 1e308)
-  return std::fabs(v) < 1e9 ? fmt::format("{:.1f}", v) : fmt::format("{:.4g}", v);
-}
-
-std::string unreachable_message(const io::Scenario& s, const AimTarget& t, const AimResult& r, bool by_speed) {
-  const auto len = [&](double m) { return io::from_si(m, io::Dim::length, s.units); };
-  const std::string_view lu = io::unit_symbol(io::Dim::length, s.units);
-  if (by_speed) {
-    return fmt::format("unreachable: no speed up to {:.1f} {} at {:.1f}° lands on the target (best {:.1f} {})",
-                       io::from_si(r.speed_tried, io::Dim::speed, s.units), io::unit_symbol(io::Dim::speed, s.units),
-                       launch_polar(s.problem).angle * kDeg, len(r.max_range), lu);
-  }
-  if (r.max_range > 0.0) {
-    const double d = t.z ? std::hypot(t.x, *t.z) : std::fabs(t.x);
-    return fmt::format("unreachable: the target at {} {} is beyond the maximum range at this speed, {:.1f} {} at "
-                       "{:.1f}°",
-                       readable(len(d)), lu, len(r.max_range), lu, r.max_range_angle * kDeg);
-  }
-  return fmt::format("unreachable: the target height {} {} is above every apex at this speed", readable(len(t.y)), lu);
-}
-
 // --zero DIST: the elevation whose trajectory crosses the line of sight DIST downrange (traj::aim_zero).
-int zero(const AimCliOptions& o, const io::Scenario& s, const AimOptions& ao, io::JsonWriter& j, std::string& out) {
-  const auto len = [&](double m) { return io::from_si(m, io::Dim::length, s.units); };
+int zero(const AimCliOptions& o, const io::Scenario& s, const AimOptions& ao) {
   const double d = io::parse_quantity(o.zero, io::Dim::length, s.units, "--zero");
   if (!(d > 0.0)) {
     throw io::InputError(
         fmt::format("--zero: must be > 0 {}, got {}", io::unit_symbol(io::Dim::length, s.units), o.zero));
   }
   const ZeroSolution z = aim_zero(s.problem, io::launch_family(s), d, ao);
-  const bool too_steep = !z.found && z.miss <= ao.miss_tol;  // a zero, but tilted by the look angle past 90 deg
-  const std::string why =
-      too_steep ? fmt::format("unreachable: the zero's {:.4g}° above the line of sight and the look angle give {:.4g}°, "
-                              "beyond 90°",
-                              z.sight_angle * kDeg, z.angle * kDeg)
-                : fmt::format("unreachable: no elevation at {:g} {} crosses the line of sight {} {} downrange",
-                              io::from_si(launch_polar(s.problem).speed, io::Dim::speed, s.units),
-                              io::unit_symbol(io::Dim::speed, s.units), readable(len(d)),
-                              io::unit_symbol(io::Dim::length, s.units));
-  j.field("solve", "zero").field("zero", len(d)).field("status", z.found ? "hit" : "unreachable");
+  const std::string why = z.found ? std::string() : io::zero_unreachable_message(s, z, d, ao.miss_tol);
+  io::AimAnswer a{.s = s, .solve = "zero", .status = z.found ? "hit" : "unreachable", .zero = d};
   if (z.found) {
-    j.field("angle_deg", z.angle * kDeg);
-    j.field("sight_angle_deg", z.sight_angle * kDeg);
-    j.field("sight_angle_moa", z.sight_angle * kDeg * 60.0);
-    j.field("look_angle_deg", s.problem.sight.look_angle * kDeg);
-    j.field("miss", len(z.miss));
-    j.field("time", z.at_zero.t);
-    j.field("speed", io::from_si(z.at_zero.speed, io::Dim::speed, s.units));
+    a.zero_solution = &z;
   } else {
-    j.field("message", why);
+    a.message = why;
   }
-  j.end_object();
-  out += '\n';
+  std::string out;
+  io::append_aim_json(out, a);
   write_output(o.output, out);
   if (!z.found) {
     std::fprintf(stderr, "traj: aim: %s\n", io::one_line(why).c_str());
@@ -144,8 +87,6 @@ int run(const AimCliOptions& o) {
   const auto scenarios = o.input.load();
   if (scenarios.size() != 1) throw io::InputError("aim takes one scenario");
   const io::Scenario& s = scenarios[0];
-  const auto len = [&](double m) { return io::from_si(m, io::Dim::length, s.units); };
-  const auto spd = [&](double v) { return io::from_si(v, io::Dim::speed, s.units); };
   AimOptions ao;
   ao.miss_tol = io::to_si(1e-6, io::Dim::length, s.units);
   if (!o.miss_tol.empty()) {
@@ -157,32 +98,29 @@ int run(const AimCliOptions& o) {
   }
 
   std::string out;
-  io::JsonWriter j(out);
-  j.begin_object().field("name", s.name).field("units", io::to_string(s.units));
   if (o.max_range) {
-    bool reached = true;
     if (!o.target.empty()) throw io::InputError("--max-range and --target: give one");
     if (!o.zero.empty()) throw io::InputError("--max-range and --zero: give one");
+    std::optional<MaxRange> m;
     try {
-      const MaxRange m = max_range(s.problem, io::launch_family(s), ao);
-      j.field("status", "max_range");
-      j.field("angle_deg", m.angle * kDeg);
-      j.field("range", len(m.range));
-      j.field("speed", spd(launch_polar(s.problem).speed));
-      impact_fields(j, s, m.flight);
+      m = max_range(s.problem, io::launch_family(s), ao);
     } catch (const std::domain_error&) {
-      j.field("status", "unreachable").field("message", "no elevation reaches the target plane");
-      reached = false;
     }
-    j.end_object();
-    out += '\n';
+    const bool reached = m.has_value();
+    io::AimAnswer a{.s = s, .status = reached ? "max_range" : "unreachable"};
+    if (reached) {
+      a.max_range = &*m;
+    } else {
+      a.message = "no elevation reaches the target plane";
+    }
+    io::append_aim_json(out, a);
     write_output(o.output, out);
     if (!reached) std::fprintf(stderr, "traj: aim: no elevation reaches the target plane\n");
     return reached ? kOk : kNoSolution;
   }
   if (!o.zero.empty()) {
     if (!o.target.empty()) throw io::InputError("--zero and --target: give one");
-    return zero(o, s, ao, j, out);
+    return zero(o, s, ao);
   }
   if (o.target.empty()) throw io::InputError("aim: give --target X[,Y[,Z]], --max-range or --zero DIST");
   const AimTarget t = parse_target(o.target, s);
@@ -190,33 +128,12 @@ int run(const AimCliOptions& o) {
   const LaunchFamily family = io::launch_family(s);
   const AimResult r = by_speed ? aim_speed(s.problem, family, t, ao) : aim_angle(s.problem, family, t, ao);
 
-  j.field("solve", o.solve);
-  j.key("target").begin_object().field("x", len(t.x)).field("y", len(t.y));
-  if (t.z) j.field("z", len(*t.z));
-  j.end_object();
-  j.field("status", r.reachable ? "hit" : "unreachable");
-  if (!r.reachable) j.field("message", unreachable_message(s, t, r, by_speed));
-  j.key("solutions").begin_array();
-  for (const AimSolution& a : r.solutions) {
-    j.begin_object();
-    j.field("arc", a.arc);
-    j.field("angle_deg", a.angle * kDeg);
-    j.field("azimuth_deg", a.azimuth * kDeg);
-    j.field("speed", spd(a.speed));
-    j.field("miss", len(a.miss));
-    impact_fields(j, s, a.flight);
-    j.end_object();
-  }
-  j.end_array();
-  if (!by_speed) {
-    j.field("max_range", len(r.max_range));
-    j.field("max_range_angle_deg", r.max_range_angle * kDeg);
-  }
-  j.end_object();
-  out += '\n';
+  io::AimAnswer a{.s = s, .solve = o.solve, .status = r.reachable ? "hit" : "unreachable", .target = t, .result = &r};
+  if (!r.reachable) a.message = io::aim_unreachable_message(s, t, r, by_speed);
+  io::append_aim_json(out, a);
   write_output(o.output, out);
   if (!r.reachable) {
-    std::fprintf(stderr, "traj: aim: %s\n", io::one_line(unreachable_message(s, t, r, by_speed)).c_str());
+    std::fprintf(stderr, "traj: aim: %s\n", io::one_line(io::aim_unreachable_message(s, t, r, by_speed)).c_str());
     return kNoSolution;
   }
   return kOk;

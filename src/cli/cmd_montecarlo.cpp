@@ -1,4 +1,4 @@
-// traj montecarlo: dispersion of range, drift, apex, time of flight and
+// traj montecarlo: dispersion of range, lateral offset, apex, time of flight and
 // impact speed under uncertain inputs (--vary-normal, --vary-uniform).
 // Sample i draws from (seed, i, parameter) only, so shards (--shard K/M, a
 // block of the samples each) compute exactly the samples of the single run, and --merge of their
@@ -8,7 +8,6 @@
 #include <cmath>
 #include <memory>
 #include <functional>
-#include <numbers>
 #include <optional>
 #include <queue>
 
@@ -83,72 +82,6 @@ void read_values(Uncertain& u, std::size_t index, const io::Varier& v) {
   if (!u.normal && u.b < u.a) throw io::InputError(fmt::format("{}: low must be <= high", u.what));
 }
 
-// The statistics of a run or a merge, fed the records in sample order:
-// streaming moments, exact percentiles from the values kept (at most
-// kMaxExactSamples samples a run), the dispersion ellipse streamed.
-// Statistics over no values (no impact, no apex) are null.
-class McStatistics {
- public:
-  explicit McStatistics(std::uint64_t expected = 0) {
-    const auto n = static_cast<std::size_t>(std::min(expected, kMaxExactSamples));
-    for (SpreadAccumulator* a : {&range_, &drift_, &apex_, &tof_, &speed_}) a->reserve(n);
-  }
-
-  void add(const io::SampleRecord& r) {
-    ++samples_;
-    if (r.status == "error") {
-      ++failed_;
-      return;
-    }
-    if (r.status != "impact") {
-      ++other_;
-      return;
-    }
-    ++impacts_;
-    // Absent values (NaN: no apex for a shot that never rises) are left out of their statistic.
-    const auto put = [](SpreadAccumulator& a, double v) {
-      if (std::isfinite(v)) a.add(v);
-    };
-    put(range_, r.range);
-    put(drift_, r.drift);
-    put(apex_, r.apex);
-    put(tof_, r.time_of_flight);
-    put(speed_, r.impact_speed);
-    if (std::isfinite(r.impact_x) && std::isfinite(r.impact_z)) dispersion_.add(r.impact_x, r.impact_z);
-  }
-  std::uint64_t samples() const { return samples_; }
-  std::uint64_t failed() const { return failed_; }
-
-  // Into the object `j` has open.
-  void write(io::JsonWriter& j) {
-    j.field("samples", samples_).field("impacts", impacts_).field("not_impact", other_);
-    j.field("failed", failed_);
-    const std::pair<const char*, SpreadAccumulator*> fields[] = {
-        {"range", &range_}, {"drift", &drift_}, {"apex", &apex_}, {"time_of_flight", &tof_}, {"impact_speed", &speed_}};
-    for (const auto& [name, acc] : fields) {
-      const Spread sp = acc->result();
-      j.key(name).begin_object();
-      j.field("count", sp.count).field("mean", sp.mean).field("stddev", sp.stddev).field("min", sp.min);
-      j.field("p05", sp.p05).field("p50", sp.p50).field("p95", sp.p95).field("max", sp.max);
-      j.end_object();
-    }
-    // The impact points' ellipse (a rocket's landing ellipse): centre, covariance, 1-sigma
-    // semi-axes and the 95 % ellipse of a bivariate normal with that covariance.
-    const Ellipse e = dispersion_.ellipse();
-    j.key("dispersion").begin_object();
-    j.field("count", dispersion_.count()).field("mean_x", e.mean_a).field("mean_z", e.mean_b);
-    j.field("cov_xx", e.cov_aa).field("cov_zz", e.cov_bb).field("cov_xz", e.cov_ab);
-    j.field("major", e.major).field("minor", e.minor).field("angle_deg", e.angle * 180.0 / std::numbers::pi);
-    j.field("major_95", kEllipse95 * e.major).field("minor_95", kEllipse95 * e.minor);
-    j.end_object();
-  }
-
- private:
-  std::uint64_t samples_ = 0, impacts_ = 0, other_ = 0, failed_ = 0;
-  SpreadAccumulator range_, drift_, apex_, tof_, speed_;
-  DispersionAccumulator dispersion_;
-};
-
 // One --merge file: its records one at a time, checked to come in sample order.
 struct MergeSource {
   explicit MergeSource(const std::string& f) : file(f), reader(f) {}
@@ -188,9 +121,9 @@ int merge(const McOptions& o) {
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heads;
   for (std::size_t i = 0; i < sources.size(); ++i)
     if (sources[i]->next()) heads.emplace(sources[i]->head.sample, i);
-  McStatistics stats;
+  io::SampleStatistics stats;
   Warnings warnings("samples");  // the error records, as the single run reports them
-  std::string units;
+  std::optional<io::UnitSystem> units;
   std::optional<std::uint64_t> previous;
   while (!heads.empty()) {
     const std::size_t i = heads.top().second;
@@ -202,9 +135,10 @@ int merge(const McOptions& o) {
           fmt::format("--merge: {}: sample {} appears twice (overlapping shards?)", src.where, r.sample));
     }
     previous = r.sample;
-    if (units.empty()) units = r.units;
-    if (r.units != units) {
-      throw io::InputError(fmt::format("{}: units \"{}\" differ from \"{}\"", src.where, r.units, units));
+    if (!units) units = r.units;
+    if (r.units != *units) {
+      throw io::InputError(fmt::format("{}: units \"{}\" differ from \"{}\"", src.where, io::to_string(r.units),
+                                       io::to_string(*units)));
     }
     if (stats.samples() == kMaxExactSamples) {
       throw io::InputError(fmt::format("--merge: more than {} samples, the most whose values are kept for exact "
@@ -212,15 +146,14 @@ int merge(const McOptions& o) {
                                        kMaxExactSamples));
     }
     stats.add(r);
-    if (r.status == "error") warnings.failed(fmt::format("{}: {}", src.where, r.error));
+    if (!r.status) warnings.failed(fmt::format("{}: {}", src.where, r.error));
     if (src.next()) heads.emplace(src.head.sample, i);
   }
   std::string out;
-  io::JsonWriter j(out);
-  j.begin_object().field("merged", o.merge.size()).field("units", units.empty() ? "si" : units);
-  stats.write(j);
-  j.end_object();
-  out += '\n';
+  io::SampleStatistics::Head head;
+  head.merged = o.merge.size();
+  head.units = units.value_or(io::UnitSystem::si);
+  stats.append_json(out, head);
   write_output(o.output, out);
   return warnings.exit_code();
 }
@@ -280,7 +213,6 @@ int run(const McOptions& o) {
     next += d.count;
     return true;
   };
-  const std::string units(io::to_string(base.units));
   Warnings warnings("samples");
   warnings.settings(base);
   auto work = [&](const Draw& d, Drawn& out) {
@@ -295,7 +227,7 @@ int run(const McOptions& o) {
     for (std::size_t k = 0; k < n; ++k) {
       io::SampleRecord& r = out.recs[k];
       r.sample = d.first + k;
-      r.units = units;
+      r.units = base.units;
       r.values.resize(params.size());
       for (std::size_t p = 0; p < params.size(); ++p) {
         const Uncertain& u = params[p];
@@ -303,12 +235,11 @@ int run(const McOptions& o) {
                                : u.a + (u.b - u.a) * (counter_uniform(o.seed, r.sample, 2 * p) - 0x1.0p-53);
       }
       r.error.clear();
-      r.range = r.drift = r.apex = r.time_of_flight = r.impact_speed = r.impact_x = r.impact_z = kUndefined;
       try {
         varier.apply(r.values, scen[k]);
         problems[k] = &scen[k].problem;
       } catch (const io::InputError& e) {
-        r.status = "error";
+        r.status.reset();
         r.error = fmt::format("sample {}: {}", r.sample, e.what());
         out.failed[k] = fmt::format("sample {} ({}): {}", r.sample, describe_values(paths, r.values), e.what());
       }
@@ -321,18 +252,7 @@ int run(const McOptions& o) {
       const Summary& sum = *sums[k];
       io::SampleRecord& r = out.recs[k];
       warnings.result(sc, sum);
-      const auto len = [&](double m) { return io::from_si(m, io::Dim::length, sc.units); };
-      r.status = std::string(to_string(sum.status));
-      if (sum.apex) r.apex = len(sum.apex->x[1]);
-      if (sum.impact) {  // only a sample that reached the target plane has the impact's figures
-        const Vec3 off = position(sum.impact->x) - sc.problem.launch.position;
-        r.range = len(sum.range.value_or(kUndefined));
-        r.drift = len(off.z());
-        r.time_of_flight = sum.time_of_flight.value_or(kUndefined);
-        r.impact_speed = io::from_si(velocity(sum.impact->x).norm(), io::Dim::speed, sc.units);
-        r.impact_x = len(off.x());
-        r.impact_z = len(off.z());
-      }
+      io::set_sample_result(r, sc, sum);
     }
     out.text.clear();
     if (samples_out) {
@@ -340,12 +260,12 @@ int run(const McOptions& o) {
         if (json_samples) {
           io::append_sample_json(out.text, r, paths);
         } else {
-          io::append_sample_csv(out.text, r);
+          io::append_sample_csv(out.text, r, paths);
         }
       }
     }
   };
-  McStatistics stats(count);
+  io::SampleStatistics stats(count);
   Progress progress(static_cast<std::size_t>(count));
   auto consume = [&](Drawn& d) {  // in sample order, so the lines shown are the first failures
     for (std::size_t k = 0; k < d.recs.size(); ++k) {
@@ -359,12 +279,12 @@ int run(const McOptions& o) {
   progress.finish();
 
   std::string out;
-  io::JsonWriter j(out);
-  j.begin_object().field("name", base.name).field("units", units).field("seed", o.seed);
-  j.field("shard", shard.text());
-  stats.write(j);
-  j.end_object();
-  out += '\n';
+  io::SampleStatistics::Head head;
+  head.name = base.name;
+  head.units = base.units;
+  head.seed = o.seed;
+  head.shard = shard.text();
+  stats.append_json(out, head);
   stats_out.write(out);
   if (samples_out) samples_out->commit();
   stats_out.commit();

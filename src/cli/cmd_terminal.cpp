@@ -15,7 +15,7 @@
 #include "traj/io/scenario.hpp"
 #include "traj/io/scenario_keys.hpp"
 #include "traj/io/units.hpp"
-#include "traj/io/writers.hpp"
+#include "traj/io/answers.hpp"
 #include "traj/terminal.hpp"
 
 namespace traj::cli {
@@ -81,7 +81,6 @@ Problem terminal_problem(const TerminalOptions& o) {
 }
 
 int run(const TerminalOptions& o) {
-  using io::Dim;
   const io::UnitSystem u = o.units == "english" ? io::UnitSystem::english : io::UnitSystem::si;
   const Problem p = terminal_problem(o);
   TerminalInput in;
@@ -93,22 +92,8 @@ int run(const TerminalOptions& o) {
   in.air = p.atmosphere.at(p.launch.position.y());
   const double vt = terminal_velocity(in);
   if (!std::isfinite(vt)) throw io::InputError("terminal velocity out of range for these inputs");
-  const double sys = io::from_si(vt, Dim::speed, u);
   std::string out;
-  if (o.format == "csv") {
-    out = "terminal_velocity,unit,mph,km_h\n";
-    io::append_number(out, sys, "");
-    out += fmt::format(",{},", io::unit_symbol(Dim::speed, u));
-    io::append_number(out, vt / 0.44704, "");
-    out += ',';
-    io::append_number(out, vt * 3.6, "");
-    out += '\n';
-  } else {
-    io::JsonWriter j(out);
-    j.begin_object().field("terminal_velocity", sys).field("unit", io::unit_symbol(Dim::speed, u));
-    j.field("mph", vt / 0.44704).field("km_h", vt * 3.6).end_object();
-    out += '\n';
-  }
+  io::append_terminal(out, vt, u, o.format == "csv");
   write_output("", out);
   return kOk;
 }

@@ -89,7 +89,7 @@ void track_spent_stages(const Problem& p, Summary& s) {
       EventPoint land = f.final_state;
       land.t += sep->t;  // on the flight clock
       st.landing = land;
-      st.drift = std::hypot(land.x[0] - p.launch.position.x(), land.x[2] - p.launch.position.z());
+      st.distance = std::hypot(land.x[0] - p.launch.position.x(), land.x[2] - p.launch.position.z());
     }
     r.spent_stages.push_back(st);
   }
@@ -143,7 +143,7 @@ Summary solve(const Problem& p, const SolveOptions& opt, const SampleSink& sink,
 void complete_solve(const Problem& p, Summary& s) {
   flag_overflow(s);
   if (p.rocket && p.rocket->track_spent_stages && s.rocket) track_spent_stages(p, s);
-  if (s.solver == "analytic") {  // the closed form's events: its apex and impact
+  if (s.solver == SolverKind::analytic) {  // the closed form's events: its apex and impact
     if (s.apex) s.events.push_back({"apogee", s.apex});
     if (s.impact) s.events.push_back({"impact", s.impact});
   }

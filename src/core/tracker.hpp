@@ -31,7 +31,7 @@ class Tracker {
       : sys_(sys), interval_(interval), grid_(interval), sink_(sink), target_(p.target.height),
         ground_check_(p.target.height > 0.0), x0_(x0), rows_(rows), range_grid_(range.every),
         down_(p.launch.downrange()) {
-    s_.solver = "numeric";
+    s_.solver = SolverKind::numeric;
     if (rows_ && range.every > 0.0) init_range(range);
     s_.final_state = {0.0, x0};
     s_.max_speed = velocity(x0).norm();

@@ -114,7 +114,7 @@ Summary VacuumFlight::run(double interval, const SampleSink& sink, const Downran
   }
   Summary s;
   s.status = ended_downrange ? Status::downrange : reaches_ ? Status::impact : Status::ground;
-  s.solver = "analytic";
+  s.solver = SolverKind::analytic;
   if (has_apex() && t_apex_ <= t_end) s.apex = EventPoint{t_apex_, state(t_apex_)};
   s.final_state = {t_end, end};
   if (s.status == Status::impact) {

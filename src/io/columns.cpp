@@ -1,7 +1,10 @@
 #include "traj/io/columns.hpp"
 
 #include <array>
+#include <utility>
 #include <variant>
+
+#include "records.hpp"
 
 #include <fmt/format.h>
 
@@ -56,7 +59,33 @@ const std::array kColumns{
 
 static_assert(kColumns.size() <= 32, "io::Columns keeps the selection in a 32-bit mask");
 
+// The trajectory row's field table: one field per column (its value through the column's
+// getter), then the scenario's name and the row's event.
+using detail::Field;
+using detail::FieldValue;
+using detail::TrajectoryRow;
+template <std::size_t I>
+FieldValue column_field(const TrajectoryRow& r) {
+  return kColumns[I].value(r.row);
+}
+template <std::size_t... I>
+auto make_fields(std::index_sequence<I...>) {
+  return std::array<Field<TrajectoryRow>, sizeof...(I) + 2>{
+      Field<TrajectoryRow>{.name = kColumns[I].name, .dim = kColumns[I].dim, .get = column_field<I>}...,
+      Field<TrajectoryRow>{.name = "scenario",
+                           .get = [](const TrajectoryRow& r) -> FieldValue { return std::string_view(r.s.name); }},
+      Field<TrajectoryRow>{.name = "event", .get = [](const TrajectoryRow& r) -> FieldValue {
+                             if (r.row.event.empty()) return detail::Omitted{};
+                             return std::string_view(r.row.event);
+                           }}};
+}
+const auto kFields = make_fields(std::make_index_sequence<kColumns.size()>{});
+
 }  // namespace
+
+std::span<const Field<TrajectoryRow>> detail::trajectory_fields() { return kFields; }
+std::size_t detail::trajectory_scenario_field() { return kColumns.size(); }
+std::size_t detail::trajectory_event_field() { return kColumns.size() + 1; }
 
 std::span<const TrajectoryColumn> trajectory_columns() { return kColumns; }
 

@@ -1,11 +1,17 @@
+// Monte Carlo records as field tables: a sample (kSample: its JSON line and
+// its CSV row) and the statistics (kStatistics).
 #include "traj/io/samples.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
-#include <iterator>
 #include <limits>
+#include <numbers>
+#include <type_traits>
 
 #include <fmt/format.h>
 
+#include "fields.hpp"
 #include "scenario_detail.hpp"
 #include "traj/io/error.hpp"
 #include "traj/io/writers.hpp"
@@ -15,65 +21,113 @@ namespace traj::io {
 using detail::json;
 
 namespace {
-void num(std::string& out, double v) {
-  if (std::isfinite(v)) {
-    fmt::format_to(std::back_inserter(out), "{}", v == 0.0 ? 0.0 : v);
-  } else {
-    out += "null";
+
+using detail::Field;
+using detail::FieldValue;
+using detail::Omitted;
+
+struct SampleView {
+  const SampleRecord& r;
+  const std::vector<std::string>& paths;
+};
+
+// A figure of the run: left out of an error record.
+template <double SampleRecord::*M>
+FieldValue figure(const SampleView& v) {
+  if (!v.r.status) return Omitted{};
+  return v.r.*M;
+}
+
+// The figures, in their order in the record (and the names --merge reads back).
+constexpr Field<SampleView> kSample[] = {
+    {.name = "sample", .get = [](const SampleView& v) -> FieldValue { return v.r.sample; }},
+    {.name = "units", .get = [](const SampleView& v) -> FieldValue { return to_string(v.r.units); }},
+    // The drawn values, one field per --vary-normal/--vary-uniform path.
+    {.name = "",
+     .count = [](const SampleView& v) { return v.paths.size(); },
+     .key_at = [](const SampleView& v, std::size_t i) -> std::string_view { return v.paths[i]; },
+     .number_at = [](const SampleView& v, std::size_t i) { return i < v.r.values.size() ? v.r.values[i] : kUndefined; }},
+    {.name = "status",
+     .get = [](const SampleView& v) -> FieldValue { return v.r.status ? to_string(*v.r.status) : "error"; }},
+    {.name = "range", .get = figure<&SampleRecord::range>},
+    {.name = "lateral", .get = figure<&SampleRecord::lateral>},
+    {.name = "apex", .get = figure<&SampleRecord::apex>},
+    {.name = "time_of_flight", .get = figure<&SampleRecord::time_of_flight>},
+    {.name = "impact_speed", .get = figure<&SampleRecord::impact_speed>},
+    {.name = "impact_x", .get = figure<&SampleRecord::impact_x>},
+    {.name = "impact_z", .get = figure<&SampleRecord::impact_z>},
+    {.name = "error",
+     .get = [](const SampleView& v) -> FieldValue {
+       if (v.r.status) return Omitted{};
+       return std::string_view(v.r.error);
+     }},
+};
+
+// The figures --merge reads back, and where they go.
+struct Figure {
+  std::string_view name;
+  double SampleRecord::*member;
+};
+constexpr std::array kFigures{
+    Figure{"range", &SampleRecord::range},   Figure{"lateral", &SampleRecord::lateral},
+    Figure{"apex", &SampleRecord::apex},     Figure{"time_of_flight", &SampleRecord::time_of_flight},
+    Figure{"impact_speed", &SampleRecord::impact_speed}, Figure{"impact_x", &SampleRecord::impact_x},
+    Figure{"impact_z", &SampleRecord::impact_z},
+};
+
+// Every status a run can end with, for reading a record back.
+constexpr std::array kStatuses{Status::impact,         Status::ground,     Status::max_time,
+                               Status::max_steps,      Status::step_underflow, Status::non_finite,
+                               Status::no_liftoff,     Status::downrange};
+
+}  // namespace
+
+void set_sample_result(SampleRecord& r, const Scenario& s, const Summary& sum) {
+  const auto len = [&](double m) { return from_si(m, Dim::length, s.units); };
+  r.status = sum.status;
+  r.range = r.lateral = r.apex = r.time_of_flight = r.impact_speed = r.impact_x = r.impact_z = kUndefined;
+  if (sum.apex) r.apex = len(sum.apex->x[1]);
+  if (sum.impact) {  // only a sample that reached the target plane has the impact's figures
+    const Vec3 off = position(sum.impact->x) - s.problem.launch.position;
+    r.range = len(sum.range.value_or(kUndefined));
+    r.lateral = len(off.z());
+    r.time_of_flight = sum.time_of_flight.value_or(kUndefined);
+    r.impact_speed = from_si(velocity(sum.impact->x).norm(), Dim::speed, s.units);
+    r.impact_x = len(off.x());
+    r.impact_z = len(off.z());
   }
 }
-constexpr const char* kFields[] = {"range", "drift", "apex", "time_of_flight", "impact_speed", "impact_x", "impact_z"};
-}  // namespace
 
 void append_sample_json(std::string& out, const SampleRecord& r, const std::vector<std::string>& paths) {
   JsonWriter j(out, true);  // exact whatever --precision says: --merge reads these back
-  j.begin_object().field("sample", r.sample).field("units", r.units);
-  for (std::size_t i = 0; i < paths.size() && i < r.values.size(); ++i) j.field(paths[i], r.values[i]);
-  j.field("status", r.status);
-  if (r.status == "error") {
-    j.field("error", r.error);
-  } else {
-    const double v[] = {r.range, r.drift, r.apex, r.time_of_flight, r.impact_speed, r.impact_x, r.impact_z};
-    for (std::size_t i = 0; i < std::size(v); ++i) j.field(kFields[i], v[i]);
-  }
-  j.end_object();
+  detail::write_json_object<SampleView>(j, kSample, SampleView{r, paths}, r.units);
   out += '\n';
 }
 
 std::string sample_csv_header(const std::vector<std::string>& paths) {
-  std::string h = "sample";
-  for (const std::string& p : paths) h += "," + p;
-  for (const char* f : kFields) h += std::string(",") + f;
-  return h + ",status,error\n";
+  const SampleRecord none;
+  const SampleView v{none, paths};
+  std::string h;
+  detail::append_csv_names<SampleView>(h, kSample, std::nullopt, &v);
+  return h + '\n';
 }
 
-void append_sample_csv(std::string& out, const SampleRecord& r) {
-  fmt::format_to(std::back_inserter(out), "{}", r.sample);
-  for (double v : r.values) {
-    out += ',';
-    if (std::isfinite(v)) num(out, v);
-  }
-  const bool err = r.status == "error";
-  const double v[] = {r.range, r.drift, r.apex, r.time_of_flight, r.impact_speed, r.impact_x, r.impact_z};
-  for (double x : v) {
-    out += ',';
-    if (!err && std::isfinite(x)) num(out, x);
-  }
-  out += ',';
-  out += r.status;
-  out += ',';
-  if (err) append_csv_field(out, r.error);
-  out += '\n';
+void append_sample_csv(std::string& out, const SampleRecord& r, const std::vector<std::string>& paths) {
+  detail::append_csv_row<SampleView>(out, kSample, SampleView{r, paths}, r.units, 0);
 }
 
 SampleRecord parse_sample_json(std::string_view line, const std::string& where) {
   const json j = detail::parse_document(line, where);
   if (!j.is_object()) throw InputError(fmt::format("{}: expected a sample record object", where));
   SampleRecord r;
-  auto field = [&](const char* key) -> const json& {
+  auto find = [&](std::string_view key) -> const json* {
     auto it = j.find(key);
-    if (it == j.end()) throw InputError(fmt::format("{}: {}: required in a sample record", where, key));
-    return *it;
+    return it == j.end() ? nullptr : &*it;
+  };
+  auto field = [&](std::string_view key) -> const json& {
+    const json* v = find(key);
+    if (!v) throw InputError(fmt::format("{}: {}: required in a sample record", where, key));
+    return *v;
   };
   const json& s = field("sample");
   if (!s.is_number_unsigned()) throw InputError(fmt::format("{}: sample: expected a non-negative integer", where));
@@ -81,20 +135,142 @@ SampleRecord parse_sample_json(std::string_view line, const std::string& where) 
   const json& st = field("status");
   const json& u = field("units");
   if (!st.is_string() || !u.is_string()) throw InputError(fmt::format("{}: status and units must be strings", where));
-  r.status = st.get<std::string>();
-  r.units = u.get<std::string>();
-  if (r.status == "error") return r;
-  double* out[] = {&r.range, &r.drift, &r.apex, &r.time_of_flight, &r.impact_speed, &r.impact_x, &r.impact_z};
-  for (std::size_t i = 0; i < std::size(kFields); ++i) {
-    const json& v = field(kFields[i]);
-    if (v.is_null()) {  // absent: no impact (or no apex)
-      *out[i] = std::numeric_limits<double>::quiet_NaN();
+  const std::string units = u.get<std::string>();
+  if (units != "si" && units != "english") {
+    throw InputError(fmt::format("{}: units: expected \"si\" or \"english\", got \"{}\"", where, one_line(units)));
+  }
+  r.units = units == "si" ? UnitSystem::si : UnitSystem::english;
+  const std::string status = st.get<std::string>();
+  if (status == "error") return r;
+  for (Status k : kStatuses)
+    if (to_string(k) == status) r.status = k;
+  if (!r.status) throw InputError(fmt::format("{}: status: unknown \"{}\"", where, one_line(status)));
+  for (const Figure& f : kFigures) {
+    const json* v = find(f.name);
+    if (!v && f.name == "lateral") v = find("drift");  // written before the rename
+    if (!v) throw InputError(fmt::format("{}: {}: required in a sample record", where, f.name));
+    if (v->is_null()) {  // absent: no impact (or no apex)
+      r.*f.member = std::numeric_limits<double>::quiet_NaN();
       continue;
     }
-    if (!v.is_number()) throw InputError(fmt::format("{}: {}: expected a number or null", where, kFields[i]));
-    *out[i] = v.get<double>();
+    if (!v->is_number()) throw InputError(fmt::format("{}: {}: expected a number or null", where, f.name));
+    r.*f.member = v->get<double>();
   }
   return r;
+}
+
+// ---- the statistics
+
+namespace {
+
+struct StatisticsRecord {
+  const SampleStatistics::Head& head;
+  std::uint64_t samples, impacts, not_impact, failed;
+  Spread range, lateral, apex, tof, speed;
+  long dispersion_count;
+  Ellipse e;
+};
+
+// {count, mean, stddev, min, p05, p50, p95, max} of one figure.
+template <Spread StatisticsRecord::*M>
+constexpr Field<StatisticsRecord> kSpread[] = {
+    {.name = "count", .get = [](const StatisticsRecord& r) { return detail::integer((r.*M).count); }},
+    {.name = "mean", .get = [](const StatisticsRecord& r) -> FieldValue { return (r.*M).mean; }},
+    {.name = "stddev", .get = [](const StatisticsRecord& r) -> FieldValue { return (r.*M).stddev; }},
+    {.name = "min", .get = [](const StatisticsRecord& r) -> FieldValue { return (r.*M).min; }},
+    {.name = "p05", .get = [](const StatisticsRecord& r) -> FieldValue { return (r.*M).p05; }},
+    {.name = "p50", .get = [](const StatisticsRecord& r) -> FieldValue { return (r.*M).p50; }},
+    {.name = "p95", .get = [](const StatisticsRecord& r) -> FieldValue { return (r.*M).p95; }},
+    {.name = "max", .get = [](const StatisticsRecord& r) -> FieldValue { return (r.*M).max; }},
+};
+
+// The impact points' ellipse (a rocket's landing ellipse): centre, covariance, 1-sigma
+// semi-axes and the 95 % ellipse of a bivariate normal with that covariance.
+template <double Ellipse::*M>
+FieldValue ellipse(const StatisticsRecord& r) {
+  return r.e.*M;
+}
+constexpr Field<StatisticsRecord> kDispersion[] = {
+    {.name = "count", .get = [](const StatisticsRecord& r) { return detail::integer(r.dispersion_count); }},
+    {.name = "mean_x", .get = ellipse<&Ellipse::mean_a>},
+    {.name = "mean_z", .get = ellipse<&Ellipse::mean_b>},
+    {.name = "cov_xx", .get = ellipse<&Ellipse::cov_aa>},
+    {.name = "cov_zz", .get = ellipse<&Ellipse::cov_bb>},
+    {.name = "cov_xz", .get = ellipse<&Ellipse::cov_ab>},
+    {.name = "major", .get = ellipse<&Ellipse::major>},
+    {.name = "minor", .get = ellipse<&Ellipse::minor>},
+    {.name = "angle_deg", .get = [](const StatisticsRecord& r) -> FieldValue { return r.e.angle * 180.0 / std::numbers::pi; }},
+    {.name = "major_95", .get = [](const StatisticsRecord& r) -> FieldValue { return kEllipse95 * r.e.major; }},
+    {.name = "minor_95", .get = [](const StatisticsRecord& r) -> FieldValue { return kEllipse95 * r.e.minor; }},
+};
+
+FieldValue present(const StatisticsRecord&) { return true; }
+template <class T>
+FieldValue if_given(const std::optional<T>& v) {
+  if (!v) return Omitted{};
+  if constexpr (std::is_same_v<T, std::string>) {
+    return std::string_view(*v);
+  } else {
+    return *v;
+  }
+}
+
+// Figures are already in the scenario's units (the samples'): no dimension converts them.
+constexpr Field<StatisticsRecord> kStatistics[] = {
+    {.name = "name", .get = [](const StatisticsRecord& r) { return if_given(r.head.name); }},
+    {.name = "merged", .get = [](const StatisticsRecord& r) { return if_given(r.head.merged); }},
+    {.name = "units", .get = [](const StatisticsRecord& r) -> FieldValue { return to_string(r.head.units); }},
+    {.name = "seed", .get = [](const StatisticsRecord& r) { return if_given(r.head.seed); }},
+    {.name = "shard", .get = [](const StatisticsRecord& r) { return if_given(r.head.shard); }},
+    {.name = "samples", .get = [](const StatisticsRecord& r) -> FieldValue { return r.samples; }},
+    {.name = "impacts", .get = [](const StatisticsRecord& r) -> FieldValue { return r.impacts; }},
+    {.name = "not_impact", .get = [](const StatisticsRecord& r) -> FieldValue { return r.not_impact; }},
+    {.name = "failed", .get = [](const StatisticsRecord& r) -> FieldValue { return r.failed; }},
+    {.name = "range", .get = present, .group = kSpread<&StatisticsRecord::range>},
+    {.name = "lateral", .get = present, .group = kSpread<&StatisticsRecord::lateral>},
+    {.name = "apex", .get = present, .group = kSpread<&StatisticsRecord::apex>},
+    {.name = "time_of_flight", .get = present, .group = kSpread<&StatisticsRecord::tof>},
+    {.name = "impact_speed", .get = present, .group = kSpread<&StatisticsRecord::speed>},
+    {.name = "dispersion", .get = present, .group = kDispersion},
+};
+
+}  // namespace
+
+SampleStatistics::SampleStatistics(std::uint64_t expected) {
+  const auto n = static_cast<std::size_t>(std::min(expected, kMaxExactSamples));
+  for (SpreadAccumulator* a : {&range_, &lateral_, &apex_, &tof_, &speed_}) a->reserve(n);
+}
+
+void SampleStatistics::add(const SampleRecord& r) {
+  ++samples_;
+  if (!r.status) {
+    ++failed_;
+    return;
+  }
+  if (*r.status != Status::impact) {
+    ++other_;
+    return;
+  }
+  ++impacts_;
+  // Absent values (NaN: no apex for a shot that never rises) are left out of their statistic.
+  const auto put = [](SpreadAccumulator& a, double v) {
+    if (std::isfinite(v)) a.add(v);
+  };
+  put(range_, r.range);
+  put(lateral_, r.lateral);
+  put(apex_, r.apex);
+  put(tof_, r.time_of_flight);
+  put(speed_, r.impact_speed);
+  if (std::isfinite(r.impact_x) && std::isfinite(r.impact_z)) dispersion_.add(r.impact_x, r.impact_z);
+}
+
+void SampleStatistics::append_json(std::string& out, const Head& head) {
+  const StatisticsRecord rec{head,           samples_,          impacts_,       other_,
+                             failed_,        range_.result(),   lateral_.result(), apex_.result(),
+                             tof_.result(),  speed_.result(),   dispersion_.count(), dispersion_.ellipse()};
+  JsonWriter j(out);
+  detail::write_json_object<StatisticsRecord>(j, kStatistics, rec, head.units);
+  out += '\n';
 }
 
 }  // namespace traj::io

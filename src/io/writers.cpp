@@ -1,6 +1,7 @@
 #include "traj/io/writers.hpp"
 
 #include "column_list.hpp"
+#include "records.hpp"
 #include "traj/io/columns.hpp"
 #include "traj/io/error.hpp"
 
@@ -10,7 +11,6 @@
 #include <cmath>
 #include <iterator>
 #include <stdexcept>
-#include <variant>
 
 #include <fmt/compile.h>
 #include <fmt/format.h>
@@ -22,304 +22,20 @@ namespace {
 std::atomic<int> g_digits{0};  // set_significant_digits; 0: shortest round-trip
 std::atomic<bool> g_pretty{false};  // set_pretty_json
 
-struct Conv {
-  UnitSystem u;
-  double len(double v) const { return from_si(v, Dim::length, u); }
-  double spd(double v) const { return from_si(v, Dim::speed, u); }
-  double acc(double v) const { return from_si(v, Dim::acceleration, u); }
-  double mass(double v) const { return from_si(v, Dim::mass, u); }
-  double force(double v) const { return from_si(v, Dim::force, u); }
-};
-
-// The summary CSV: one row per column, so the header and the rows come from
-// the same list and cannot drift apart. A value is a number (empty when not
-// finite), an integer, a text, or empty (std::monostate: the field does not
-// apply, e.g. rocket fields without a rocket).
-using CsvValue = std::variant<std::monostate, double, long, std::string_view>;
-
-// Figures of an event (apex, impact, final state) in output units.
-template <int I>  // position (I = 0-2) or velocity (3-5) component
-double component(const EventPoint& e, const Conv& c) {
-  return I < 3 ? c.len(e.x[I]) : c.spd(e.x[I]);
-}
-double time_of(const EventPoint& e, const Conv&) { return e.t; }
-double speed_of(const EventPoint& e, const Conv& c) { return c.spd(velocity(e.x).norm()); }
-double angle_of(const EventPoint& e, const Conv&) { return impact_angle_deg(velocity(e.x)); }
-
-struct SummaryRow {
-  const Scenario& s;
-  const Summary& sum;
-  Conv c;
-  const EventPoint* burnout() const { return sum.rocket && sum.rocket->burnout ? &*sum.rocket->burnout : nullptr; }
-  // A figure of the apex or the impact (empty when there is none), or of the final state.
-  using Figure = double (*)(const EventPoint&, const Conv&);
-  CsvValue apex(Figure f) const { return sum.apex ? CsvValue(f(*sum.apex, c)) : CsvValue(); }
-  CsvValue impact(Figure f) const { return sum.impact ? CsvValue(f(*sum.impact, c)) : CsvValue(); }
-  CsvValue end(Figure f) const { return f(sum.final_state, c); }
-};
-struct SummaryColumn {
-  std::string_view name;
-  Dim dim;  // of a number: its unit in the header with --header-units
-  CsvValue (*value)(const SummaryRow&);
-};
-
-const std::array kSummaryColumns{
-    SummaryColumn{"name", Dim::none, [](const SummaryRow& r) -> CsvValue { return std::string_view(r.s.name); }},
-    SummaryColumn{"status", Dim::none, [](const SummaryRow& r) -> CsvValue { return to_string(r.sum.status); }},
-    SummaryColumn{"solver", Dim::none, [](const SummaryRow& r) -> CsvValue { return std::string_view(r.sum.solver); }},
-    SummaryColumn{"units", Dim::none, [](const SummaryRow& r) -> CsvValue { return to_string(r.s.units); }},
-    SummaryColumn{"case", Dim::none, [](const SummaryRow& r) -> CsvValue { return to_string(r.s.launch_case); }},
-    SummaryColumn{"time_of_flight", Dim::time,
-                  [](const SummaryRow& r) -> CsvValue {
-                    if (!r.sum.time_of_flight) return {};
-                    return *r.sum.time_of_flight;
-                  }},
-    SummaryColumn{"range", Dim::length,
-                  [](const SummaryRow& r) -> CsvValue {
-                    if (!r.sum.range) return {};
-                    return r.c.len(*r.sum.range);
-                  }},
-    SummaryColumn{"apex_time", Dim::time, [](const SummaryRow& r) { return r.apex(time_of); }},
-    SummaryColumn{"apex_height", Dim::length, [](const SummaryRow& r) { return r.apex(component<1>); }},
-    SummaryColumn{"apex_x", Dim::length, [](const SummaryRow& r) { return r.apex(component<0>); }},
-    SummaryColumn{"apex_z", Dim::length, [](const SummaryRow& r) { return r.apex(component<2>); }},
-    SummaryColumn{"impact_time", Dim::time, [](const SummaryRow& r) { return r.impact(time_of); }},
-    SummaryColumn{"impact_x", Dim::length, [](const SummaryRow& r) { return r.impact(component<0>); }},
-    SummaryColumn{"impact_y", Dim::length, [](const SummaryRow& r) { return r.impact(component<1>); }},
-    SummaryColumn{"impact_z", Dim::length, [](const SummaryRow& r) { return r.impact(component<2>); }},
-    SummaryColumn{"impact_vx", Dim::speed, [](const SummaryRow& r) { return r.impact(component<3>); }},
-    SummaryColumn{"impact_vy", Dim::speed, [](const SummaryRow& r) { return r.impact(component<4>); }},
-    SummaryColumn{"impact_vz", Dim::speed, [](const SummaryRow& r) { return r.impact(component<5>); }},
-    SummaryColumn{"impact_speed", Dim::speed, [](const SummaryRow& r) { return r.impact(speed_of); }},
-    SummaryColumn{"impact_angle_deg", Dim::angle, [](const SummaryRow& r) { return r.impact(angle_of); }},
-    SummaryColumn{"max_speed", Dim::speed, [](const SummaryRow& r) -> CsvValue { return r.c.spd(r.sum.max_speed); }},
-    SummaryColumn{"steps", Dim::none, [](const SummaryRow& r) -> CsvValue { return static_cast<long>(r.sum.steps); }},
-    SummaryColumn{"rhs_evals", Dim::none, [](const SummaryRow& r) -> CsvValue { return static_cast<long>(r.sum.rhs_evals); }},
-    SummaryColumn{"terminal_velocity", Dim::speed,
-                  [](const SummaryRow& r) -> CsvValue {
-                    if (!r.sum.terminal_velocity) return {};
-                    return r.c.spd(*r.sum.terminal_velocity);
-                  }},
-    SummaryColumn{"spin_factor", Dim::none,
-                  [](const SummaryRow& r) -> CsvValue {
-                    if (!r.sum.launch_spin_factor) return {};
-                    return *r.sum.launch_spin_factor;
-                  }},
-    SummaryColumn{"max_acceleration", Dim::acceleration,
-                  [](const SummaryRow& r) -> CsvValue {
-                    if (r.sum.solver != "numeric") return {};
-                    return r.c.acc(r.sum.max_acceleration);
-                  }},
-    // Rocket fields: empty without a rocket, or when the run ended before the event.
-    SummaryColumn{"liftoff_time", Dim::time,
-                  [](const SummaryRow& r) -> CsvValue {
-                    if (!r.sum.rocket || !r.sum.rocket->liftoff_time) return {};
-                    return *r.sum.rocket->liftoff_time;
-                  }},
-    SummaryColumn{"burnout_time", Dim::time,
-                  [](const SummaryRow& r) -> CsvValue {
-                    if (!r.burnout()) return {};
-                    return r.burnout()->t;
-                  }},
-    SummaryColumn{"burnout_speed", Dim::speed,
-                  [](const SummaryRow& r) -> CsvValue {
-                    if (!r.burnout()) return {};
-                    return r.c.spd(velocity(r.burnout()->x).norm());
-                  }},
-    SummaryColumn{"burnout_altitude", Dim::length,
-                  [](const SummaryRow& r) -> CsvValue {
-                    if (!r.burnout()) return {};
-                    return r.c.len(r.burnout()->x[1]);
-                  }},
-    SummaryColumn{"burnout_mass", Dim::mass,
-                  [](const SummaryRow& r) -> CsvValue {
-                    if (!r.burnout()) return {};
-                    return r.c.mass(r.burnout()->x[6]);
-                  }},
-    SummaryColumn{"total_impulse", Dim::impulse,
-                  [](const SummaryRow& r) -> CsvValue {
-                    if (!r.sum.rocket) return {};
-                    return r.c.force(r.sum.rocket->total_impulse);
-                  }},
-    SummaryColumn{"max_mach", Dim::none,
-                  [](const SummaryRow& r) -> CsvValue {
-                    if (!r.sum.max_mach) return {};
-                    return *r.sum.max_mach;
-                  }},
-    // The state where the run ended, always there; last, so the columns before keep their places.
-    SummaryColumn{"final_time", Dim::time, [](const SummaryRow& r) { return r.end(time_of); }},
-    SummaryColumn{"final_x", Dim::length, [](const SummaryRow& r) { return r.end(component<0>); }},
-    SummaryColumn{"final_y", Dim::length, [](const SummaryRow& r) { return r.end(component<1>); }},
-    SummaryColumn{"final_z", Dim::length, [](const SummaryRow& r) { return r.end(component<2>); }},
-    SummaryColumn{"final_vx", Dim::speed, [](const SummaryRow& r) { return r.end(component<3>); }},
-    SummaryColumn{"final_vy", Dim::speed, [](const SummaryRow& r) { return r.end(component<4>); }},
-    SummaryColumn{"final_vz", Dim::speed, [](const SummaryRow& r) { return r.end(component<5>); }},
-    SummaryColumn{"final_speed", Dim::speed, [](const SummaryRow& r) { return r.end(speed_of); }},
-    // Twist fields: empty without body.twist (or without drag).
-    SummaryColumn{"stability_factor", Dim::none,
-                  [](const SummaryRow& r) -> CsvValue {
-                    if (!r.sum.stability_factor) return {};
-                    return *r.sum.stability_factor;
-                  }},
-    SummaryColumn{"spin_drift", Dim::length,
-                  [](const SummaryRow& r) -> CsvValue {
-                    if (!r.sum.spin_drift) return {};
-                    return r.c.len(*r.sum.spin_drift);
-                  }},
-};
-
-void state_fields(JsonWriter& j, const Conv& c, const StateVec& x) {
-  j.field("x", c.len(x[0]));
-  j.field("y", c.len(x[1]));
-  j.field("z", c.len(x[2]));
-  j.field("vx", c.spd(x[3]));
-  j.field("vy", c.spd(x[4]));
-  j.field("vz", c.spd(x[5]));
-  j.field("speed", c.spd(velocity(x).norm()));
-}
-
-// Spin: the lift model, S at launch, and which model's C_D is in use when it replaces drag.cd.
-void spin_fields(JsonWriter& j, const Problem& p, const Summary& sum) {
-  j.field("spin_model", lift_model_name(p.spin->model));
-  j.field("spin_factor", sum.launch_spin_factor.value_or(NAN));
-  if (sum.cd_model) j.field("cd_model", *sum.cd_model);
-}
-
-// An event's {time, speed, altitude, x, mass}.
-void stage_event(JsonWriter& j, const Conv& c, std::string_view key, const std::optional<EventPoint>& e) {
-  j.key(key);
-  if (!e) {
-    j.value(nullptr);
-    return;
-  }
-  j.begin_object();
-  j.field("time", e->t);
-  j.field("speed", c.spd(velocity(e->x).norm()));
-  j.field("altitude", c.len(e->x[1]));
-  j.field("x", c.len(e->x[0]));
-  j.field("mass", c.mass(e->x[6]));
-  j.end_object();
-}
-
-// Several stages: each one's ignition, burnout and separation (null when the
-// run ended first), and each tracked spent stage's landing.
-void stage_fields(JsonWriter& j, const Conv& c, const Problem& p, const RocketSummary& r) {
-  j.key("stages").begin_array();
-  for (std::size_t i = 0; i < r.stages.size(); ++i) {
-    const StageSummary& st = r.stages[i];
-    j.begin_object();
-    j.field("stage", i + 1);
-    if (!p.rocket->stages[i].motor_name.empty()) j.field("motor", p.rocket->stages[i].motor_name);
-    stage_event(j, c, "ignition", st.ignition);
-    stage_event(j, c, "burnout", st.burnout);
-    if (i + 1 < r.stages.size()) stage_event(j, c, "separation", st.separation);
-    j.end_object();
-  }
-  j.end_array();
-  if (!p.rocket->track_spent_stages) return;
-  j.key("spent_stages").begin_array();
-  for (const SpentStage& sp : r.spent_stages) {
-    j.begin_object();
-    j.field("stage", sp.stage);
-    j.field("mass", c.mass(sp.mass));
-    j.field("status", to_string(sp.status));
-    j.key("landing");
-    if (sp.landing) {
-      j.begin_object();
-      j.field("time", sp.landing->t);
-      state_fields(j, c, sp.landing->x);
-      j.field("drift", c.len(sp.drift.value_or(NAN)));  // horizontal distance from the launch point
-      j.end_object();
-    } else {
-      j.value(nullptr);
-    }
-    j.end_object();
-  }
-  j.end_array();
-}
-
-// liftoff_time, burnout {time, speed, altitude, x, mass} (the last stage's), rail_exit {time, speed},
-// total_impulse, propellant_mass (all stages); with several stages, stages and spent_stages.
-void rocket_fields(JsonWriter& j, const Conv& c, const Problem& p, const RocketSummary& r) {
-  if (r.liftoff_time) j.field("liftoff_time", *r.liftoff_time);
-  if (r.burnout) stage_event(j, c, "burnout", r.burnout);
-  if (r.rail_exit) {
-    j.key("rail_exit").begin_object();
-    j.field("time", r.rail_exit->t);
-    j.field("speed", c.spd(velocity(r.rail_exit->x).norm()));
-    j.end_object();
-  }
-  j.field("total_impulse", c.force(r.total_impulse));  // N s | lb s
-  j.field("propellant_mass", c.mass(r.propellant_mass));
-  if (r.stages.size() > 1) stage_fields(j, c, p, r);
-}
-
-// The summary's fields, into the object `j` has open.
-void summary_fields(JsonWriter& j, const Scenario& s, const Summary& sum) {
-  const Conv c{s.units};
-  j.field("name", s.name);
-  j.field("status", to_string(sum.status));
-  j.field("solver", sum.solver);
-  j.field("units", to_string(s.units));
-  j.field("case", to_string(s.launch_case));
-  // Without an impact: time_of_flight, range and impact are null; without an apex, apex is.
-  j.field("time_of_flight", sum.time_of_flight);
-  j.field("range", sum.range ? std::optional<double>(c.len(*sum.range)) : std::nullopt);
-  j.key("apex");
-  if (sum.apex) {
-    j.begin_object();
-    j.field("time", sum.apex->t);
-    j.field("height", c.len(sum.apex->x[1]));
-    j.field("x", c.len(sum.apex->x[0]));
-    j.field("z", c.len(sum.apex->x[2]));
-    j.end_object();
-  } else {
-    j.value(nullptr);
-  }
-  j.key("impact");
-  if (sum.impact) {
-    j.begin_object();
-    j.field("time", sum.impact->t);
-    state_fields(j, c, sum.impact->x);
-    j.field("angle_deg", impact_angle_deg(velocity(sum.impact->x)));
-    if (sum.range) j.field("drift", c.len(*sum.range));  // horizontal distance from the launch point
-    j.end_object();
-  } else {
-    j.value(nullptr);
-  }
-  j.key("final").begin_object();
-  j.field("time", sum.final_state.t);
-  state_fields(j, c, sum.final_state.x);
-  j.end_object();
-  j.field("max_speed", c.spd(sum.max_speed));
-  if (sum.solver == "numeric") j.field("max_acceleration", c.acc(sum.max_acceleration));
-  j.field("steps", sum.steps);
-  j.field("rhs_evals", sum.rhs_evals);
-  if (sum.terminal_velocity) j.field("terminal_velocity", c.spd(*sum.terminal_velocity));
-  if (sum.max_mach) j.field("max_mach", *sum.max_mach);
-  if (sum.stability_factor) j.field("stability_factor", *sum.stability_factor);
-  if (sum.spin_drift) j.field("spin_drift", c.len(*sum.spin_drift));
-  if (s.problem.spin) spin_fields(j, s.problem, sum);
-  if (sum.rocket) rocket_fields(j, c, s.problem, *sum.rocket);
-  // The flight's events in time order; a device that never deployed has null figures.
-  j.key("events").begin_array();
-  for (const FlightEvent& e : sum.events) {
-    j.begin_object();
-    j.field("name", e.name);
-    j.field("time", e.point ? std::optional<double>(e.point->t) : std::nullopt);
-    j.field("altitude", e.point ? std::optional<double>(c.len(e.point->x[1])) : std::nullopt);
-    j.field("speed", e.point ? std::optional<double>(c.spd(velocity(e.point->x).norm())) : std::nullopt);
-    j.end_object();
-  }
-  j.end_array();
-}
-
 // The varied values of a sweep point as the leading fields: "launch.angle":30,...
 void value_fields(JsonWriter& j, const std::vector<std::string>& keys, const std::vector<double>& values) {
   for (std::size_t i = 0; i < keys.size() && i < values.size(); ++i) j.field(keys[i], values[i]);
 }
 
 }  // namespace
+
+std::string_view to_string(SolverKind k) {
+  switch (k) {
+    case SolverKind::analytic: return "analytic";
+    case SolverKind::numeric: return "numeric";
+  }
+  return "unknown";
+}
 
 void append_csv_field(std::string& out, std::string_view v) {
   const auto special = [](char ch) {
@@ -578,61 +294,42 @@ void Columns::pick(std::string_view list, bool scenario_column) {
   });
 }
 
+namespace {
+// The columns of `c` as indices into detail::trajectory_fields().
+std::vector<std::size_t> trajectory_picked(const Columns& c, bool scenario_column) {
+  std::vector<std::size_t> out;
+  for (int i : c.order(scenario_column)) {
+    out.push_back(i == Columns::kScenario ? detail::trajectory_scenario_field()
+                  : i == Columns::kEvent  ? detail::trajectory_event_field()
+                                          : static_cast<std::size_t>(i));
+  }
+  return out;
+}
+}  // namespace
+
 std::string trajectory_csv_header(const Columns& c, bool scenario_column, std::optional<UnitSystem> units) {
   std::string h;
-  const auto cols = trajectory_columns();
-  for (int i : c.order(scenario_column)) {
-    if (!h.empty()) h += ',';
-    if (i == Columns::kScenario) {
-      h += "scenario";
-    } else if (i == Columns::kEvent) {
-      h += "event";
-    } else {
-      const TrajectoryColumn& col = cols[static_cast<std::size_t>(i)];
-      h += units ? column_header(col.name, col.dim, *units) : std::string(col.name);
-    }
-  }
-  h += '\n';
-  return h;
+  detail::append_csv_names<detail::TrajectoryRow>(h, detail::trajectory_fields(), trajectory_picked(c, scenario_column),
+                                                  units);
+  return h + '\n';
 }
 
 void append_trajectory_csv_row(std::string& out, const Scenario& s, const Columns& c, const Sample& row,
                                bool scenario_column) {
-  const auto cols = trajectory_columns();
-  bool first = true;
-  for (int i : c.order(scenario_column)) {
-    if (!first) out += ',';
-    first = false;
-    if (i == Columns::kScenario) {
-      append_csv_field(out, s.name);
-    } else if (i == Columns::kEvent) {
-      append_csv_field(out, row.event);
-    } else {
-      append_number(out, column_value(cols[static_cast<std::size_t>(i)], row, s.units), "");
-    }
-  }
-  out += '\n';
+  detail::append_csv_row<detail::TrajectoryRow>(out, detail::trajectory_fields(), trajectory_picked(c, scenario_column),
+                                                detail::TrajectoryRow{s, row}, s.units);
 }
 
 void append_run_json(std::string& out, const Scenario& s, const Summary& sum, const std::vector<Sample>& rows,
                      const Columns* picked) {
-  const std::vector<int> order = picked ? picked->order(false) : Columns::of(s).order(false);
-  const auto cols = trajectory_columns();
+  const std::vector<std::size_t> order = trajectory_picked(picked ? *picked : Columns::of(s), false);
   JsonWriter j(out);
   j.begin_object().key("summary").begin_object();
-  summary_fields(j, s, sum);
+  detail::write_summary_fields(j, s, sum);
   j.end_object().key("trajectory").begin_array();
   for (const Sample& row : rows) {
-    j.begin_object();
-    for (int i : order) {
-      if (i == Columns::kEvent) {
-        if (!row.event.empty()) j.field("event", row.event);
-      } else if (i >= 0) {
-        const TrajectoryColumn& col = cols[static_cast<std::size_t>(i)];
-        j.field(col.name, column_value(col, row, s.units));
-      }
-    }
-    j.end_object();
+    detail::write_json_object<detail::TrajectoryRow>(j, detail::trajectory_fields(), order, detail::TrajectoryRow{s, row},
+                                                     s.units);
   }
   j.end_array().end_object();
   out += '\n';
@@ -641,7 +338,7 @@ void append_run_json(std::string& out, const Scenario& s, const Summary& sum, co
 void append_summary_json(std::string& out, const Scenario& s, const Summary& sum) {
   JsonWriter j(out);
   j.begin_object();
-  summary_fields(j, s, sum);
+  detail::write_summary_fields(j, s, sum);
   j.end_object();
   out += '\n';
 }
@@ -651,7 +348,7 @@ void append_summary_json(std::string& out, const Scenario& s, const Summary& sum
   JsonWriter j(out);
   j.begin_object();
   value_fields(j, value_keys, values);
-  summary_fields(j, s, sum);
+  detail::write_summary_fields(j, s, sum);
   j.end_object();
   out += '\n';
 }
@@ -663,35 +360,6 @@ void append_point_error_json(std::string& out, const std::vector<std::string>& v
   value_fields(j, value_keys, values);
   j.field("index", index).field("status", "error").field("error", error);
   j.end_object();
-  out += '\n';
-}
-
-std::string summary_csv_header(std::optional<UnitSystem> units) {
-  std::string h;
-  for (const SummaryColumn& col : kSummaryColumns) {
-    if (!h.empty()) h += ',';
-    h += units ? column_header(col.name, col.dim, *units) : std::string(col.name);
-  }
-  h += '\n';
-  return h;
-}
-
-void append_summary_csv(std::string& out, const Scenario& s, const Summary& sum) {
-  const SummaryRow row{s, sum, Conv{s.units}};
-  bool first = true;
-  for (const SummaryColumn& col : kSummaryColumns) {
-    if (!first) out += ',';
-    first = false;
-    const CsvValue v = col.value(row);
-    if (const auto* d = std::get_if<double>(&v)) {
-      append_number(out, *d, "");
-    } else if (const auto* n = std::get_if<long>(&v)) {
-      const fmt::format_int text(*n);
-      out.append(text.data(), text.size());
-    } else if (const auto* t = std::get_if<std::string_view>(&v)) {
-      append_csv_field(out, *t);
-    }  // std::monostate: an empty field
-  }
   out += '\n';
 }
 

@@ -255,7 +255,7 @@ TEST(MonteCarloTest, ReproducibleForASeed) {
   EXPECT_EQ(a.out, b.out);
   EXPECT_NE(stats_part(a.out), stats_part(c.out));
   EXPECT_EQ(field(a.out, "impacts"), 200.0);
-  EXPECT_GT(field(a.out, "stddev", a.out.find("\"drift\"")), 0.0);  // crosswind spreads the drift
+  EXPECT_GT(field(a.out, "stddev", a.out.find("\"lateral\"")), 0.0);  // crosswind spreads the drift
   EXPECT_GT(field(a.out, "major", a.out.find("\"dispersion\"")), 0.0);
 }
 
@@ -299,7 +299,7 @@ TEST(MonteCarloTest, SamplesOutHasOneRecordPerSample) {
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const auto ls = lines(text);
   ASSERT_EQ(ls.size(), 201u);
-  EXPECT_EQ(ls[0].rfind("sample,launch.speed,wind.2,range,", 0), 0u);
+  EXPECT_EQ(ls[0].rfind("sample,units,launch.speed,wind.2,status,range,lateral,", 0), 0u);
   std::filesystem::remove(path);
 }
 

@@ -251,7 +251,7 @@ TEST(MonteCarloHonestTest, NoImpactGivesNullStatistics) {
   const json j = json::parse(r.out);
   EXPECT_EQ(j["impacts"], 0);
   EXPECT_EQ(j["not_impact"], 20);
-  for (const char* f : {"range", "drift", "apex", "time_of_flight", "impact_speed"}) {
+  for (const char* f : {"range", "lateral", "apex", "time_of_flight", "impact_speed"}) {
     EXPECT_EQ(j[f]["count"], 0) << f;
     for (const char* s : {"mean", "stddev", "min", "p05", "p50", "p95", "max"}) EXPECT_TRUE(j[f][s].is_null()) << f << "." << s;
   }

@@ -88,7 +88,7 @@ TEST(StagingCliTest, SummaryListsTheStagingEventsInTimeOrder) {
   EXPECT_EQ(sp["landing"]["y"], 0);
   EXPECT_GT(sp["landing"]["time"].get<double>(), st[0]["separation"]["time"].get<double>());
   EXPECT_LT(sp["landing"]["time"].get<double>(), s["impact"]["time"].get<double>());
-  EXPECT_NEAR(sp["landing"]["drift"].get<double>(),
+  EXPECT_NEAR(sp["landing"]["distance"].get<double>(),
               std::hypot(sp["landing"]["x"].get<double>(), sp["landing"]["z"].get<double>()), 1e-9);
 }
 
@@ -185,8 +185,8 @@ TEST(StagingCliTest, EnglishUnitsSameFlight) {
   EXPECT_TRUE(near(y["apex"]["height"].get<double>() * kFt, x["apex"]["height"].get<double>()));
   EXPECT_TRUE(near(y["stages"][0]["separation"]["mass"].get<double>() * kSlug,
                    x["stages"][0]["separation"]["mass"].get<double>()));
-  EXPECT_TRUE(near(y["spent_stages"][0]["landing"]["drift"].get<double>() * kFt,
-                   x["spent_stages"][0]["landing"]["drift"].get<double>()));
+  EXPECT_TRUE(near(y["spent_stages"][0]["landing"]["distance"].get<double>() * kFt,
+                   x["spent_stages"][0]["landing"]["distance"].get<double>()));
   EXPECT_NEAR(y["stages"][1]["burnout"]["time"].get<double>(), x["stages"][1]["burnout"]["time"].get<double>(),
               kTimeTol);
 }

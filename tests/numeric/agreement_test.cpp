@@ -39,8 +39,8 @@ TEST(AgreementTest, FourLaunchCasesAgreeWithClosedForm) {
     numeric.solver.force_numeric = true;
     const Summary a = solve(c.p, {}, nullptr);
     const Summary n = solve(numeric, {}, nullptr);
-    EXPECT_EQ(a.solver, "analytic");
-    EXPECT_EQ(n.solver, "numeric");
+    EXPECT_EQ(a.solver, SolverKind::analytic);
+    EXPECT_EQ(n.solver, SolverKind::numeric);
     EXPECT_EQ(n.status, Status::impact);
     EXPECT_NEAR(n.time_of_flight.value(), a.time_of_flight.value(), kAgreeRel * a.time_of_flight.value());
     EXPECT_NEAR(n.range.value(), a.range.value(), kAgreeRel * a.range.value());

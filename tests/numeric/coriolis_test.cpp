@@ -40,7 +40,7 @@ Summary run(const Problem& p) {
   const Summary s = solve(p, SolveOptions{}, nullptr);
   EXPECT_EQ(s.status, Status::impact);
   if (!s.impact) throw std::runtime_error("no impact");  // gtest reports it as a failure
-  EXPECT_EQ(s.solver, "numeric");  // the closed form has no Coriolis term
+  EXPECT_EQ(s.solver, SolverKind::numeric);  // the closed form has no Coriolis term
   return s;
 }
 

@@ -218,7 +218,7 @@ TEST(Dop853Test, VacuumAgreesWithClosedForm) {
     const Summary a = solve(p, {}, nullptr);
     p.solver.force_numeric = true;
     const Summary n = solve(p, {}, nullptr);
-    ASSERT_EQ(n.solver, "numeric");
+    ASSERT_EQ(n.solver, SolverKind::numeric);
     ASSERT_EQ(n.status, Status::impact);
     EXPECT_NEAR(n.time_of_flight.value(), a.time_of_flight.value(), kAgreeRel * a.time_of_flight.value());
     EXPECT_NEAR(n.range.value(), a.range.value(), kAgreeRel * a.range.value());

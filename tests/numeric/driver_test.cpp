@@ -54,7 +54,7 @@ TEST(DriverTest, EveryMethodPlacesApexAndImpactInsideTheStep) {
     SCOPED_TRACE(name(m));
     const Summary s = solve(vacuum_shot(m), {}, nullptr);
     EXPECT_EQ(s.status, Status::impact);
-    EXPECT_EQ(s.solver, "numeric");
+    EXPECT_EQ(s.solver, SolverKind::numeric);
     EXPECT_LE(rel(s.time_of_flight.value(), exact.end_time()), kExactRel);
     EXPECT_LE(rel(s.range.value(), exact.range()), kExactRel);
     EXPECT_LE(rel(s.apex.value().t, exact.apex_time()), kExactRel);

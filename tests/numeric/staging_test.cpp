@@ -145,17 +145,17 @@ TEST(StagingTest, SpentStageInVacuumLandsWhereAThrownBodyWould) {
   EXPECT_EQ(sp.stage, 1u);
   EXPECT_EQ(sp.mass, 6.0);
   EXPECT_EQ(sp.status, Status::impact);
-  ASSERT_TRUE(sp.landing && sp.drift);
+  ASSERT_TRUE(sp.landing && sp.distance);
   // From the separation state, a vacuum fall: t = (vy + sqrt(vy^2 + 2 g h)) / g, x = x0 + vx t.
   const double h = sep.x[1], vx = sep.x[3], vy = sep.x[4];
   const double tf = (vy + std::sqrt(vy * vy + 2 * kG * h)) / kG;
   EXPECT_NEAR(sp.landing->t, sep.t + tf, kTimeTol);
   EXPECT_EQ(sp.landing->x[1], 0.0);  // on the ground
   EXPECT_LE(rel(sp.landing->x[0], sep.x[0] + vx * tf), kRel);
-  EXPECT_NEAR(*sp.drift, sp.landing->x[0], 1e-9);
+  EXPECT_NEAR(*sp.distance, sp.landing->x[0], 1e-9);
   // The rocket flies on: its own landing is later and farther.
   EXPECT_GT(s.impact->t, sp.landing->t);
-  EXPECT_GT(*s.range, *sp.drift);
+  EXPECT_GT(*s.range, *sp.distance);
 }
 
 TEST(StagingTest, SpentStageWithDragLandsOnTheGroundBelowItsTerminalSpeed) {

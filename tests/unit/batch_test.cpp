@@ -59,8 +59,8 @@ TEST(BatchTest, HolesStayInPlaceAndEachEntryIsSolve) {
     ASSERT_TRUE(sums[i].has_value()) << i;
     expect_same(*sums[i], solve(*entries[i], SolveOptions{}, nullptr), i);
   }
-  EXPECT_EQ(sums[5]->solver, "analytic");  // vacuum: the closed form
-  EXPECT_EQ(sums[6]->solver, "numeric");   // solver.numeric: the problem's own choice
+  EXPECT_EQ(sums[5]->solver, SolverKind::analytic);  // vacuum: the closed form
+  EXPECT_EQ(sums[6]->solver, SolverKind::numeric);   // solver.numeric: the problem's own choice
 }
 
 TEST(BatchTest, AnEmptyBatchAndAllHoles) {

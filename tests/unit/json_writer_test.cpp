@@ -1,4 +1,4 @@
-// io::JsonWriter, the one JSON writer, and the summary CSV's column table.
+// io::JsonWriter, the one JSON writer, and the summary CSV's field table.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -65,16 +65,15 @@ TEST(JsonWriterTest, UnbalancedCloseThrows) {
 TEST(SummaryCsvTest, RowsHaveTheHeaderWidth) {
   const std::string header = summary_csv_header();
   const auto width = [](const std::string& line) { return std::count(line.begin(), line.end(), ','); };
-  // Columns are appended: the ones before keep their places.
-  EXPECT_EQ(header.rfind("name,status,solver,units,case,time_of_flight,range,apex_time,apex_height,apex_x,apex_z,"
-                         "impact_time,impact_x,impact_y,impact_z,impact_vx,impact_vy,impact_vz,impact_speed,"
-                         "impact_angle_deg,max_speed,steps,rhs_evals,terminal_velocity,spin_factor,max_acceleration,"
-                         "liftoff_time,burnout_time,burnout_speed,burnout_altitude,burnout_mass,total_impulse,max_mach,"
-                         "final_time,final_x,final_y,final_z,final_vx,final_vy,final_vz,final_speed,stability_factor,spin_drift\n",
-                         0),
-            0u)
-      << header;
-  EXPECT_EQ(width(header), 42) << header;  // 43 columns
+  // The JSON's fields in the JSON's order, groups flattened (tests/unit/field_tables_test.cpp).
+  EXPECT_EQ(header,
+            "name,status,solver,units,case,time_of_flight,range,apex_time,apex_height,apex_x,apex_z,"
+            "impact_time,impact_x,impact_y,impact_z,impact_vx,impact_vy,impact_vz,impact_speed,impact_angle_deg,"
+            "final_time,final_x,final_y,final_z,final_vx,final_vy,final_vz,final_speed,max_speed,max_acceleration,"
+            "steps,rhs_evals,terminal_velocity,max_mach,stability_factor,spin_drift,spin_model,spin_factor,cd_model,"
+            "liftoff_time,burnout_time,burnout_speed,burnout_altitude,burnout_x,burnout_mass,rail_exit_time,"
+            "rail_exit_speed,total_impulse,propellant_mass\n");
+  EXPECT_EQ(width(header), 48) << header;  // 49 columns
   for (const char* f : {"same_level_si.json", "golf_slice.json", "model_rocket.json"}) {
     const auto scenarios = load_scenarios(std::string(TRAJ_SOURCE_DIR) + "/scenarios/" + f, {});
     ASSERT_EQ(scenarios.size(), 1u) << f;

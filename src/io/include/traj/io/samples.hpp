@@ -1,33 +1,79 @@
 #pragma once
-// Monte Carlo per-sample records: one JSON line (or CSV row) per sample, in
-// the scenario's units, written with shortest round-trip numbers so that a
-// merge of shard files reads back exactly the values the run used.
+// Monte Carlo records: one JSON line (or CSV row) per sample, in the
+// scenario's units, written with shortest round-trip numbers so that a merge
+// of shard files reads back exactly the values the run used; and the
+// statistics of a run or a merge. Both are field tables (src/io/samples.cpp).
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "traj/io/scenario.hpp"
+#include "traj/result.hpp"
+#include "traj/stats.hpp"
+#include "traj/status.hpp"
 
 namespace traj::io {
 
 struct SampleRecord {
   std::uint64_t sample = 0;
-  std::string status;  // a traj::Status name, or "error"
-  std::string error;   // when status is "error"
-  std::string units;   // "si" or "english"
+  // How the sample's run ended; none: the draw was no valid scenario ("error" in the files).
+  std::optional<Status> status;
+  std::string error;   // when the draw was no valid scenario
+  UnitSystem units = UnitSystem::si;
   std::vector<double> values;  // the drawn inputs, in the order of `paths`
-  // NaN where absent (null in JSON, empty in CSV): every impact figure of a sample that did
-  // not reach the target plane, and the apex of one that never rose.
-  double range = 0.0, drift = 0.0, apex = 0.0, time_of_flight = 0.0, impact_speed = 0.0;
-  double impact_x = 0.0, impact_z = 0.0;  // downrange and lateral offset of the impact from the launch point
+  // In the scenario's units; NaN where absent (null in JSON, empty in CSV): every impact figure
+  // of a sample that did not reach the target plane, and the apex of one that never rose.
+  double range = kUndefined;    // horizontal distance of the impact from the launch point
+  double lateral = kUndefined;  // the impact's offset z from the launch point (to the right of the line of fire)
+  double apex = kUndefined, time_of_flight = kUndefined, impact_speed = kUndefined;
+  double impact_x = kUndefined, impact_z = kUndefined;  // downrange and lateral offset of the impact from the launch point
 };
+
+// The sample's figures from its run, in the scenario's units: the status, the
+// apex, and the impact's when it reached the target plane.
+void set_sample_result(SampleRecord& r, const Scenario& s, const Summary& sum);
 
 // {"sample":i,"units":"si","launch.speed":70.3,...,"status":"impact","range":...}
 void append_sample_json(std::string& out, const SampleRecord& r, const std::vector<std::string>& paths);
+// sample,units,PATH...,status,range,lateral,...,impact_z,error: the JSON's fields, in its order.
 std::string sample_csv_header(const std::vector<std::string>& paths);
-void append_sample_csv(std::string& out, const SampleRecord& r);
+void append_sample_csv(std::string& out, const SampleRecord& r, const std::vector<std::string>& paths);
 
 // Reads one JSON line written by append_sample_json. `where` names the file
-// and line for errors (InputError). The drawn values are not read back.
+// and line for errors (InputError). The drawn values are not read back. A file
+// written before `drift` was renamed `lateral` is read as well (its `drift` is the lateral offset).
 SampleRecord parse_sample_json(std::string_view line, const std::string& where);
+
+// The statistics of a run or a merge, fed the records in sample order:
+// streaming moments, exact percentiles from the values kept (at most
+// kMaxExactSamples samples a run), the dispersion ellipse streamed.
+// Statistics over no values (no impact, no apex) are null.
+class SampleStatistics {
+ public:
+  explicit SampleStatistics(std::uint64_t expected = 0);
+  void add(const SampleRecord& r);
+  std::uint64_t samples() const { return samples_; }
+  std::uint64_t failed() const { return failed_; }
+
+  // What the statistics' line says before them: a run's name, units, seed and shard, or a
+  // merge's number of files and units.
+  struct Head {
+    std::optional<std::string> name;
+    std::optional<std::uint64_t> merged;
+    UnitSystem units = UnitSystem::si;
+    std::optional<std::uint64_t> seed;
+    std::optional<std::string> shard;
+  };
+  // One JSON line: the head's fields, then samples, impacts, not_impact, failed, a spread for
+  // range, lateral, apex, time_of_flight, impact_speed, and the dispersion ellipse.
+  void append_json(std::string& out, const Head& head);
+
+ private:
+  std::uint64_t samples_ = 0, impacts_ = 0, other_ = 0, failed_ = 0;
+  SpreadAccumulator range_, lateral_, apex_, tof_, speed_;
+  DispersionAccumulator dispersion_;
+};
 
 }  // namespace traj::io

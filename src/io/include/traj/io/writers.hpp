@@ -46,6 +46,9 @@ std::string trajectory_csv_header(const Columns& c, bool scenario_column,
 void append_trajectory_csv_row(std::string& out, const Scenario& s, const Columns& c, const Sample& row,
                                bool scenario_column);
 
+// The solver's name in every output: "analytic" or "numeric".
+std::string_view to_string(SolverKind k);
+
 // One line: {"summary": {...}, "trajectory": [{...}, ...]}; the rows' keys are `picked`'s
 // columns when given (else every column of s).
 void append_run_json(std::string& out, const Scenario& s, const Summary& sum, const std::vector<Sample>& rows,

@@ -1,0 +1,62 @@
+#pragma once
+// Field rows of one event point (an apex, an impact, a burnout), shared by
+// every record that prints one: the summary, aim's answers, a spent stage.
+#include <cstddef>
+
+#include "fields.hpp"
+#include "traj/result.hpp"
+
+namespace traj::io::detail {
+
+// The figures of one event point, read through `At` (the group's getter has
+// said the point is there). Positions and speeds in SI, converted by the field's dimension.
+template <class R, const EventPoint& (*At)(const R&)>
+struct Point {
+  static FieldValue time(const R& r) { return At(r).t; }
+  template <int I>
+  static FieldValue component(const R& r) {  // 0-2 position, 3-5 velocity
+    return At(r).x[I];
+  }
+  static FieldValue speed(const R& r) { return velocity(At(r).x).norm(); }
+  static FieldValue mass(const R& r) { return At(r).x[6]; }
+  static FieldValue angle_deg(const R& r) { return impact_angle_deg(velocity(At(r).x)); }
+};
+
+// {x, y, z, vx, vy, vz, speed} of a point.
+template <class R, const EventPoint& (*At)(const R&)>
+constexpr Field<R> kState[] = {
+    {.name = "x", .dim = Dim::length, .get = Point<R, At>::template component<0>},
+    {.name = "y", .dim = Dim::length, .get = Point<R, At>::template component<1>},
+    {.name = "z", .dim = Dim::length, .get = Point<R, At>::template component<2>},
+    {.name = "vx", .dim = Dim::speed, .get = Point<R, At>::template component<3>},
+    {.name = "vy", .dim = Dim::speed, .get = Point<R, At>::template component<4>},
+    {.name = "vz", .dim = Dim::speed, .get = Point<R, At>::template component<5>},
+    {.name = "speed", .dim = Dim::speed, .get = Point<R, At>::speed},
+};
+template <class R, const EventPoint& (*At)(const R&)>
+constexpr Field<R> state_field(std::size_t i) {
+  return kState<R, At>[i];
+}
+
+// The impact object, one table for every record that prints an impact (a summary's, each aim
+// answer's): {time, x, y, z, vx, vy, vz, speed, angle_deg (below the horizontal)}. A record
+// that prints fewer picks its fields from this table (impact_field).
+enum class ImpactField : std::size_t { time, x, y, z, vx, vy, vz, speed, angle_deg };
+template <class R, const EventPoint& (*At)(const R&)>
+constexpr Field<R> kImpactFields[] = {
+    {.name = "time", .dim = Dim::time, .get = Point<R, At>::time},
+    state_field<R, At>(0),
+    state_field<R, At>(1),
+    state_field<R, At>(2),
+    state_field<R, At>(3),
+    state_field<R, At>(4),
+    state_field<R, At>(5),
+    state_field<R, At>(6),
+    {.name = "angle_deg", .get = Point<R, At>::angle_deg, .unit = "deg"},
+};
+template <class R, const EventPoint& (*At)(const R&)>
+constexpr Field<R> impact_field(ImpactField f) {
+  return kImpactFields<R, At>[static_cast<std::size_t>(f)];
+}
+
+}  // namespace traj::io::detail
