@@ -31,7 +31,7 @@ TEST(BallisticsCliTest, MachColumnAndMaxMach) {
   ASSERT_EQ(c.rc, 0) << c.err;
   const auto cl = lines(c.out);
   ASSERT_EQ(cl.size(), 2u);
-  EXPECT_NE(cl[0].find(",total_impulse,max_mach,final_time,"), std::string::npos) << cl[0];
+  EXPECT_NE(cl[0].find(",terminal_velocity,max_mach,stability_factor,"), std::string::npos) << cl[0];
   EXPECT_NEAR(csv_value(cl[0], cl[1], "max_mach"), 800.0 / kC15, 1e-12);
   // Without drag there is no Mach column and no max_mach.
   const RunResult v = run_traj({"summary", "--format", "csv", "--set", "launch.speed=10"});

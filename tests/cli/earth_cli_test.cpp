@@ -201,9 +201,8 @@ TEST(TwistCliTest, StabilityFactorAndSpinDriftInTheSummary) {
   ASSERT_EQ(r.rc, 0) << r.err;
   const auto ls = lines(r.out);
   ASSERT_EQ(ls.size(), 2u);
-  // The two columns come last, after the final state's.
-  EXPECT_NE(ls[0].find(",final_speed,stability_factor,spin_drift"), std::string::npos) << ls[0];
-  EXPECT_EQ(ls[0].substr(ls[0].rfind(',') + 1), "spin_drift");
+  // The two columns follow max_mach, in the JSON's order.
+  EXPECT_NE(ls[0].find(",max_mach,stability_factor,spin_drift,"), std::string::npos) << ls[0];
   const double sg = csv_value(ls[0], ls[1], "stability_factor");
   EXPECT_NEAR(sg, 1.70774, 1e-4);  // Miller, 2650 ft/s, 59 degF and 29.92 inHg (tests/unit/spin_drift_test.cpp)
   const double t = csv_value(ls[0], ls[1], "time_of_flight");

@@ -137,8 +137,11 @@ TEST(SayWhatHappenedTest, StoppedByMaxTimeHasNoImpactButAFinalState) {
   }
   EXPECT_EQ(csv_value(ls[0], ls[1], "final_time"), 2.0);
   EXPECT_NEAR(csv_value(ls[0], ls[1], "final_y"), v * 2 - 0.5 * 9.8 * 4, 1e-9 * v);
-  EXPECT_EQ(ls[0].substr(ls[0].rfind(",final_time")),
-            ",final_time,final_x,final_y,final_z,final_vx,final_vy,final_vz,final_speed,stability_factor,spin_drift");
+  // The final state follows the impact's columns, as the JSON's "final" follows "impact".
+  EXPECT_NE(ls[0].find(",impact_angle_deg,final_time,final_x,final_y,final_z,final_vx,final_vy,final_vz,final_speed,"
+                       "max_speed,"),
+            std::string::npos)
+      << ls[0];
 }
 
 TEST(SayWhatHappenedTest, DownwardOrLevelLaunchHasNoApex) {

@@ -12,6 +12,7 @@
 
 #include "run_traj.hpp"
 
+namespace traj::test {
 namespace {
 
 using nlohmann::json;
@@ -54,7 +55,7 @@ TEST(RenamedFieldsTest, SummaryCsvHasTheJsonOnlyFieldsToo) {
 TEST(RenamedFieldsTest, MonteCarloLateralIsTheImpactOffsetZ) {
   const std::string path = (std::filesystem::temp_directory_path() / "traj_renamed_lateral.jsonl").string();
   const RunResult r = run_traj({"montecarlo", "--set", "launch.speed=50", "--set", "launch.angle=40", "--set",
-                                "drag.cd=0.3", "--set", "body.mass=0.1", "--set", "body.diameter=0.04", "--samples",
+                                "wind=[0,0,0]", "--set", "drag.cd=0.3", "--set", "body.mass=0.1", "--set", "body.diameter=0.04", "--samples",
                                 "20", "--seed", "3", "--vary-uniform", "wind.2=-3,3", "--samples-out", path});
   ASSERT_EQ(r.rc, 0) << r.err;
   const json stats = json::parse(r.out);
@@ -107,3 +108,4 @@ TEST(RenamedFieldsTest, MergeNamesAnUnknownStatus) {
 }
 
 }  // namespace
+}  // namespace traj::test

@@ -185,7 +185,7 @@ TEST(FieldTableTest, TerminalCsvAndJsonHoldTheSameFields) {
     append_terminal(json, 42.5, u, false);
     append_terminal(csv, 42.5, u, true);
     const std::vector<std::string> lines = split(csv, '\n');
-    ASSERT_EQ(lines.size(), 3u) << csv;  // header, row, and the empty text after the last newline
+    ASSERT_EQ(lines.size(), 2u) << csv;  // the header and one row
     expect_same_fields(ordered::parse(json), lines[0], lines[1], std::string(to_string(u)));
   }
 }
