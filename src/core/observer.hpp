@@ -25,7 +25,7 @@ class FlightObserver {
                  const DownrangeGrid& range = {}, const DownrangeSink& rows = {})
       : sys_(sys), x0_(x0), finder_(events_of(p, sys, x0, range, rows), sys, s_), sampler_(sys, interval, sink),
         extremes_(p, sys, x0) {
-    s_.solver = "numeric";
+    s_.solver = SolverKind::numeric;
     s_.final_state = {0.0, x0};
     const LaunchGuide* guide = sys.guide() ? &*sys.guide() : nullptr;
     if (p.rocket) s_.rocket = rocket_summary(*p.rocket, guide, x0);
