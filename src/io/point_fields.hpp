@@ -1,6 +1,7 @@
 #pragma once
 // Field rows of one event point (an apex, an impact, a burnout), shared by
 // every record that prints one: the summary, aim's answers, a spent stage.
+#include <array>
 #include <cstddef>
 
 #include "fields.hpp"
@@ -33,9 +34,17 @@ constexpr Field<R> kState[] = {
     {.name = "vz", .dim = Dim::speed, .get = Point<R, At>::template component<5>},
     {.name = "speed", .dim = Dim::speed, .get = Point<R, At>::speed},
 };
-template <class R, const EventPoint& (*At)(const R&)>
-constexpr Field<R> state_field(std::size_t i) {
-  return kState<R, At>[i];
+
+// The rows of a point, {time, x, y, z, vx, vy, vz, speed}, then a record's own
+// `extra` rows: the one list behind the impact, the final state and a spent
+// stage's landing.
+template <class R, const EventPoint& (*At)(const R&), std::size_t N = 0>
+constexpr std::array<Field<R>, 8 + N> point_fields(const std::array<Field<R>, N>& extra = {}) {
+  std::array<Field<R>, 8 + N> rows{};
+  rows[0] = {.name = "time", .dim = Dim::time, .get = Point<R, At>::time};
+  for (std::size_t i = 0; i < 7; ++i) rows[1 + i] = kState<R, At>[i];
+  for (std::size_t i = 0; i < N; ++i) rows[8 + i] = extra[i];
+  return rows;
 }
 
 // The impact object, one table for every record that prints an impact (a summary's, each aim
@@ -43,17 +52,8 @@ constexpr Field<R> state_field(std::size_t i) {
 // that prints fewer picks its fields from this table (impact_field).
 enum class ImpactField : std::size_t { time, x, y, z, vx, vy, vz, speed, angle_deg };
 template <class R, const EventPoint& (*At)(const R&)>
-constexpr Field<R> kImpactFields[] = {
-    {.name = "time", .dim = Dim::time, .get = Point<R, At>::time},
-    state_field<R, At>(0),
-    state_field<R, At>(1),
-    state_field<R, At>(2),
-    state_field<R, At>(3),
-    state_field<R, At>(4),
-    state_field<R, At>(5),
-    state_field<R, At>(6),
-    {.name = "angle_deg", .get = Point<R, At>::angle_deg, .unit = "deg"},
-};
+constexpr std::array<Field<R>, 9> kImpactFields = point_fields<R, At, 1>(
+    {Field<R>{.name = "angle_deg", .get = Point<R, At>::angle_deg, .unit = "deg"}});
 template <class R, const EventPoint& (*At)(const R&)>
 constexpr Field<R> impact_field(ImpactField f) {
   return kImpactFields<R, At>[static_cast<std::size_t>(f)];

@@ -18,7 +18,6 @@ using detail::Omitted;
 using detail::or_null;
 using detail::or_omitted;
 using detail::Point;
-using detail::state_field;
 
 struct SummaryRecord {
   const Scenario& s;
@@ -43,17 +42,7 @@ constexpr SummaryField kApex[] = {
     {.name = "z", .dim = Dim::length, .get = Apex::component<2>},
 };
 
-using Final = Point<SummaryRecord, final_of>;
-constexpr SummaryField kFinal[] = {
-    {.name = "time", .dim = Dim::time, .get = Final::time},
-    state_field<SummaryRecord, final_of>(0),
-    state_field<SummaryRecord, final_of>(1),
-    state_field<SummaryRecord, final_of>(2),
-    state_field<SummaryRecord, final_of>(3),
-    state_field<SummaryRecord, final_of>(4),
-    state_field<SummaryRecord, final_of>(5),
-    state_field<SummaryRecord, final_of>(6),
-};
+constexpr auto kFinal = detail::point_fields<SummaryRecord, final_of>();
 
 // An event of a rocket's flight: {time, speed, altitude, x, mass}.
 template <class R, const EventPoint& (*At)(const R&)>
@@ -124,20 +113,11 @@ struct SpentRecord {
   const SpentStage& sp;
 };
 const EventPoint& landing_of(const SpentRecord& r) { return *r.sp.landing; }
-constexpr Field<SpentRecord> kLanding[] = {
-    {.name = "time", .dim = Dim::time, .get = Point<SpentRecord, landing_of>::time},
-    state_field<SpentRecord, landing_of>(0),
-    state_field<SpentRecord, landing_of>(1),
-    state_field<SpentRecord, landing_of>(2),
-    state_field<SpentRecord, landing_of>(3),
-    state_field<SpentRecord, landing_of>(4),
-    state_field<SpentRecord, landing_of>(5),
-    state_field<SpentRecord, landing_of>(6),
-    // The horizontal distance of the landing from the rocket's launch point.
-    {.name = "distance",
-     .dim = Dim::length,
-     .get = [](const SpentRecord& r) -> FieldValue { return r.sp.distance.value_or(NAN); }},
-};
+// The horizontal distance of the landing from the rocket's launch point, after the point's rows.
+constexpr auto kLanding = detail::point_fields<SpentRecord, landing_of, 1>({Field<SpentRecord>{
+    .name = "distance",
+    .dim = Dim::length,
+    .get = [](const SpentRecord& r) -> FieldValue { return r.sp.distance.value_or(NAN); }}});
 constexpr Field<SpentRecord> kSpent[] = {
     {.name = "stage", .get = [](const SpentRecord& r) -> FieldValue { return std::uint64_t{r.sp.stage}; }},
     {.name = "mass", .dim = Dim::mass, .get = [](const SpentRecord& r) -> FieldValue { return r.sp.mass; }},
