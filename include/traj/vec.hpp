@@ -14,10 +14,14 @@ using Vec3 = Eigen::Vector3d;
 constexpr int kStateDim = 7;
 using StateVec = Eigen::Matrix<double, 8, 1>;
 
+// The state's components by name, for code generic over the number type (a
+// lane pack's state has no Vec3 accessors) and for a single component.
+enum StateIndex : int { kPosX = 0, kPosY, kPosZ, kVelX, kVelY, kVelZ, kMass };
+
 inline Vec3 position(const StateVec& s) { return s.segment<3>(0); }
 inline Vec3 velocity(const StateVec& s) { return s.segment<3>(3); }
-inline double mass(const StateVec& s) { return s[6]; }
-inline void set_mass(StateVec& s, double m) { s[6] = m; }
+inline double mass(const StateVec& s) { return s[kMass]; }
+inline void set_mass(StateVec& s, double m) { s[kMass] = m; }
 
 inline StateVec make_state(const Vec3& r, const Vec3& v, double m) {
   StateVec s;

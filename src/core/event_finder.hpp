@@ -377,7 +377,7 @@ class EventFinder {
     const DistanceAlong& da = *std::get_if<DistanceAlong>(&e.g);
     const Vec3& o = da.origin;
     const Vec3& dir = da.direction;
-    const auto along = [&](const StateVec& x) { return (x[0] - o[0]) * dir.x() + (x[2] - o[2]) * dir.z(); };
+    const auto along = [&](const StateVec& x) { return (x[kPosX] - o[kPosX]) * dir.x() + (x[kPosZ] - o[kPosZ]) * dir.z(); };
     double ta = t0, pa = along(x0);
     const double pe = along(xe);
     while (level_) {

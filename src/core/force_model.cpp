@@ -118,7 +118,7 @@ template <class T>
 double SystemT<T>::mach(const StateVec& x) const
   requires(!kIsLanes<T>)
 {
-  const double y = x[1];
+  const double y = x[kPosY];
   const Vec3 v_rel = x.segment<3>(3) - (wind_varies_ ? wind_.value.at(x.segment<3>(0)) : wind_u_);
   const double c = constant_air_ ? air_.speed_of_sound : atmosphere_.value.at(y).speed_of_sound;
   return v_rel.norm() / c;

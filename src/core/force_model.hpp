@@ -218,9 +218,9 @@ class SystemT {
     ForceInputsT<T> in;
     in.t = t;
     in.left = left;
-    in.r = Vec3Of<T>(x[0], x[1], x[2]);
-    in.v = Vec3Of<T>(x[3], x[4], x[5]);
-    in.mass = x[6];
+    in.r = Vec3Of<T>(x[kPosX], x[kPosY], x[kPosZ]);
+    in.v = Vec3Of<T>(x[kVelX], x[kVelY], x[kVelZ]);
+    in.mass = x[kMass];
     in.v_rel = in.v - wind_at(in.r);
     in.speed_rel = norm_of(in.v_rel);
     in.air = air_at(in.r[1]);
@@ -239,19 +239,19 @@ class SystemT {
     }
     const T inv_m = 1.0 / in.mass;
     StateOf<T> dx;
-    dx[0] = in.v[0];
-    dx[1] = in.v[1];
-    dx[2] = in.v[2];
-    dx[3] = force[0] * inv_m + sum.acceleration[0];
-    dx[4] = force[1] * inv_m + sum.acceleration[1] - gravity_;
-    dx[5] = force[2] * inv_m + sum.acceleration[2];
-    dx[6] = sum.mass_rate;
-    dx[7] = 0.0;
+    dx[kPosX] = in.v[0];
+    dx[kPosY] = in.v[1];
+    dx[kPosZ] = in.v[2];
+    dx[kVelX] = force[0] * inv_m + sum.acceleration[0];
+    dx[kVelY] = force[1] * inv_m + sum.acceleration[1] - gravity_;
+    dx[kVelZ] = force[2] * inv_m + sum.acceleration[2];
+    dx[kMass] = sum.mass_rate;
+    dx[7] = 0.0;  // padding (vec.hpp)
     if (guided_) {
       for (int l = 0; l < (kIsLanes<T> ? kLanes : 1); ++l) {
         const std::optional<LaunchGuide>& g = guide_.at(l);
         if (!g) continue;
-        Vec3 a(lane_of(dx[3], l), lane_of(dx[4], l), lane_of(dx[5], l));
+        Vec3 a(lane_of(dx[kVelX], l), lane_of(dx[kVelY], l), lane_of(dx[kVelZ], l));
         Vec3 v(lane_of(in.v[0], l), lane_of(in.v[1], l), lane_of(in.v[2], l));
         g->constrain(lane_of(t, l), Vec3(lane_of(in.r[0], l), lane_of(in.r[1], l), lane_of(in.r[2], l)), a, v);
         for (int i = 0; i < 3; ++i) {
@@ -292,27 +292,27 @@ class SystemT {
   template <bool Lift>
   StateOf<T> simple_drag(const StateOf<T>& x) const {
     // Everything but the square root is off its dependency chain.
-    const T inv_m = 1.0 / x[6];
+    const T inv_m = 1.0 / x[kMass];
     const T lin_m = lin_ * inv_m, quad_m = quad_ * inv_m;
-    const T ux = x[3] - wind_u_[0], uy = x[4] - wind_u_[1], uz = x[5] - wind_u_[2];
+    const T ux = x[kVelX] - wind_u_[0], uy = x[kVelY] - wind_u_[1], uz = x[kVelZ] - wind_u_[2];
     const T u = sqrt_of(ux * ux + uy * uy + uz * uz);
     const T c = lin_m + quad_m * u;
     StateOf<T> dx;  // direct stores: Eigen's comma initializer costs ~10 instructions more here
-    dx[0] = x[3];
-    dx[1] = x[4];
-    dx[2] = x[5];
-    dx[3] = -c * ux;
-    dx[4] = -c * uy - gravity_;
-    dx[5] = -c * uz;
+    dx[kPosX] = x[kVelX];
+    dx[kPosY] = x[kVelY];
+    dx[kPosZ] = x[kVelZ];
+    dx[kVelX] = -c * ux;
+    dx[kVelY] = -c * uy - gravity_;
+    dx[kVelZ] = -c * uz;
     if constexpr (Lift) {
       // 1/2 rho |u|^2 A C_L along axis x u^: (lift_ |u| / m) (axis x u).
       const T l = u * inv_m;
-      dx[3] += l * (lift_[1] * uz - lift_[2] * uy);
-      dx[4] += l * (lift_[2] * ux - lift_[0] * uz);
-      dx[5] += l * (lift_[0] * uy - lift_[1] * ux);
+      dx[kVelX] += l * (lift_[1] * uz - lift_[2] * uy);
+      dx[kVelY] += l * (lift_[2] * ux - lift_[0] * uz);
+      dx[kVelZ] += l * (lift_[0] * uy - lift_[1] * ux);
     }
-    dx[6] = 0.0;
-    dx[7] = 0.0;
+    dx[kMass] = 0.0;
+    dx[7] = 0.0;  // padding (vec.hpp)
     return dx;
   }
 

@@ -84,7 +84,7 @@ class FlightObserver {
     if (why == Status::impact) {
       s_.impact = s_.final_state;
       s_.time_of_flight = t;
-      s_.range = std::hypot(x[0] - x0_[0], x[2] - x0_[2]);  // horizontal distance
+      s_.range = std::hypot(x[kPosX] - x0_[kPosX], x[kPosZ] - x0_[kPosZ]);  // horizontal distance
     }
     extremes_.finish(x, s_);
   }

@@ -89,7 +89,7 @@ void track_spent_stages(const Problem& p, Summary& s) {
       EventPoint land = f.final_state;
       land.t += sep->t;  // on the flight clock
       st.landing = land;
-      st.distance = std::hypot(land.x[0] - p.launch.position.x(), land.x[2] - p.launch.position.z());
+      st.distance = std::hypot(land.x[kPosX] - p.launch.position.x(), land.x[kPosZ] - p.launch.position.z());
     }
     r.spent_stages.push_back(st);
   }

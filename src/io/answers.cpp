@@ -57,7 +57,7 @@ struct Flight {
   static FieldValue time_of_flight(const R& r) { return or_null(F(r).time_of_flight); }
   static FieldValue impact(const R&) { return true; }
   static FieldValue apex_height(const R& r) {
-    return F(r).apex ? FieldValue(F(r).apex->x[1]) : FieldValue(nullptr);
+    return F(r).apex ? FieldValue(position(F(r).apex->x).y()) : FieldValue(nullptr);
   }
 };
 

@@ -59,7 +59,7 @@ std::optional<std::string> unreached_reason(const Scenario& s, const Summary& su
   if (sum.status != Status::ground) return std::nullopt;
   const auto len = [&](double m) { return detail::show_quantity(m, Dim::length, s.units); };
   const std::string why =
-      sum.apex ? fmt::format("apex {}", len(sum.apex->x[1]))
+      sum.apex ? fmt::format("apex {}", len(position(sum.apex->x).y()))
                : fmt::format("no apex: launched level or downward from y={}", len(s.problem.launch.position.y()));
   return fmt::format("target plane y={} is never reached ({}); the run ends on the ground",
                      len(s.problem.target.height), why);

@@ -19,7 +19,7 @@ struct Point {
     return At(r).x[I];
   }
   static FieldValue speed(const R& r) { return velocity(At(r).x).norm(); }
-  static FieldValue mass(const R& r) { return At(r).x[6]; }
+  static FieldValue mass(const R& r) { return traj::mass(At(r).x); }
   static FieldValue angle_deg(const R& r) { return impact_angle_deg(velocity(At(r).x)); }
 };
 

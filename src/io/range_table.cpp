@@ -44,7 +44,7 @@ const Field<RangeView> kColumns[] = {
      .get = [](const RangeView& v) -> FieldValue { return v.r().distance / v.x.per_unit; },
      .unit_of = [](const RangeView& v) -> std::string_view { return v.x.unit; }},
     {.name = "t", .dim = Dim::time, .get = [](const RangeView& v) -> FieldValue { return v.r().t; }},
-    {.name = "y", .dim = Dim::length, .get = [](const RangeView& v) -> FieldValue { return v.r().x[1]; }},
+    {.name = "y", .dim = Dim::length, .get = [](const RangeView& v) -> FieldValue { return position(v.r().x).y(); }},
     {.name = "z", .dim = Dim::length, .get = [](const RangeView& v) -> FieldValue { return v.r().lateral; }},
     {.name = "speed", .dim = Dim::speed, .get = [](const RangeView& v) -> FieldValue { return v.r().speed; }},
     {.name = "mach", .get = [](const RangeView& v) -> FieldValue { return v.r().mach; }},

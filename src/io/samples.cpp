@@ -86,7 +86,7 @@ void set_sample_result(SampleRecord& r, const Scenario& s, const Summary& sum) {
   const auto len = [&](double m) { return from_si(m, Dim::length, s.units); };
   r.status = sum.status;
   r.range = r.lateral = r.apex = r.time_of_flight = r.impact_speed = r.impact_x = r.impact_z = kUndefined;
-  if (sum.apex) r.apex = len(sum.apex->x[1]);
+  if (sum.apex) r.apex = len(position(sum.apex->x).y());
   if (sum.impact) {  // only a sample that reached the target plane has the impact's figures
     const Vec3 off = position(sum.impact->x) - s.problem.launch.position;
     r.range = len(sum.range.value_or(kUndefined));
