@@ -23,7 +23,7 @@ class FlightObserver {
  public:
   FlightObserver(const Problem& p, System& sys, double interval, const SampleSink& sink, const StateVec& x0,
                  const DownrangeGrid& range = {}, const DownrangeSink& rows = {})
-      : sys_(sys), x0_(x0), finder_(events_of(p, sys, x0, range, rows), sys, s_), sampler_(sys, interval, sink),
+      : x0_(x0), finder_(events_of(p, sys, x0, range, rows), sys, s_), sampler_(sys, interval, sink),
         extremes_(p, sys, x0) {
     s_.solver = SolverKind::numeric;
     s_.final_state = {0.0, x0};
@@ -104,7 +104,6 @@ class FlightObserver {
     return defs;
   }
 
-  System& sys_;
   StateVec x0_;
   Summary s_;
   EventFinder finder_;

@@ -39,7 +39,7 @@ const std::array kColumns{
     TrajectoryColumn{"vy", "vertical velocity", Dim::speed, [](const Sample& s) { return s.x[kVelY]; }, always, "", true},
     TrajectoryColumn{"vz", "cross-range velocity", Dim::speed, [](const Sample& s) { return s.x[kVelZ]; }, always, "",
                      true},
-    TrajectoryColumn{"speed", "speed", Dim::speed, [](const Sample& s) { return velocity(s.x).norm(); }, always, "",
+    TrajectoryColumn{"speed", "speed", Dim::speed, [](const Sample& s) { return speed_of(s.x); }, always, "",
                      true},
     TrajectoryColumn{"re", "Reynolds number", Dim::none, [](const Sample& s) { return s.diag.reynolds; }, has_drag_re,
                      "drag (with drag.model: body.diameter)", false},

@@ -18,7 +18,7 @@ struct Point {
   static FieldValue component(const R& r) {  // 0-2 position, 3-5 velocity
     return At(r).x[I];
   }
-  static FieldValue speed(const R& r) { return velocity(At(r).x).norm(); }
+  static FieldValue speed(const R& r) { return speed_of(At(r).x); }
   static FieldValue mass(const R& r) { return traj::mass(At(r).x); }
   static FieldValue angle_deg(const R& r) { return impact_angle_deg(velocity(At(r).x)); }
 };

@@ -92,7 +92,7 @@ void set_sample_result(SampleRecord& r, const Scenario& s, const Summary& sum) {
     r.range = len(sum.range.value_or(kUndefined));
     r.lateral = len(off.z());
     r.time_of_flight = sum.time_of_flight.value_or(kUndefined);
-    r.impact_speed = from_si(velocity(sum.impact->x).norm(), Dim::speed, s.units);
+    r.impact_speed = from_si(speed_of(sum.impact->x), Dim::speed, s.units);
     r.impact_x = len(off.x());
     r.impact_z = len(off.z());
   }

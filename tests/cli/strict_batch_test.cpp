@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -184,6 +185,24 @@ TEST(StrictBatchTest, SetNullTakesTheKeyOut) {
   EXPECT_EQ(without.rc, 0) << without.err;
   EXPECT_EQ(calm.rc, 0) << calm.err;
   EXPECT_EQ(without.out, calm.out);
+}
+
+// A speed so small that its squares underflow is still the speed of its components: the
+// issue's 4e-320 (at 45°: vx = vy = 2.83e-320) printed "speed 0" beside them.
+TEST(StrictBatchTest, TinySpeedIsNotZero) {
+  constexpr double kSpeed = 4e-320;       // m/s, subnormal: its square is 0 in double
+  constexpr double kRelTol = 1e-3;        // subnormals keep ~3 significant digits at this size
+  const std::string scenario = R"({"launch":{"speed":4e-320,"angle":45}})";
+  const RunResult r = run_traj({"run", "-", "--columns", "t,vx,speed"}, scenario);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  std::istringstream rows(r.out);
+  std::string header, first;
+  std::getline(rows, header);
+  std::getline(rows, first);
+  EXPECT_EQ(header, "t,vx,speed");
+  // strtod, not stod: stod throws on a subnormal (ERANGE).
+  const double speed = std::strtod(first.substr(first.rfind(',') + 1).c_str(), nullptr);
+  EXPECT_NEAR(speed, kSpeed, kRelTol * kSpeed) << first;
 }
 
 }  // namespace
