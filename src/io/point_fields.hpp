@@ -25,7 +25,7 @@ struct Point {
 
 // {x, y, z, vx, vy, vz, speed} of a point.
 template <class R, const EventPoint& (*At)(const R&)>
-constexpr Field<R> kState[] = {
+constexpr Field<R> kState[7] = {
     {.name = "x", .dim = Dim::length, .get = Point<R, At>::template component<0>},
     {.name = "y", .dim = Dim::length, .get = Point<R, At>::template component<1>},
     {.name = "z", .dim = Dim::length, .get = Point<R, At>::template component<2>},
