@@ -106,7 +106,8 @@ void run_one(traj::io::Scenario s, std::string_view text) {
   for (std::string_view c : traj::fuzz::split(std::string_view(header).substr(0, header.find('\n')), ','))
     if (!numbers.count(std::string(c))) absent.emplace_back(c);
   const std::vector<std::string_view> optional(absent.begin(), absent.end());
-  traj::fuzz::check_csv(summary_csv, 5, degraded, optional);
+  // Text beside the five leading words: the names of the models the run used.
+  traj::fuzz::check_csv(summary_csv, 5, degraded, optional, {"spin_model", "cd_model"});
 }
 
 }  // namespace
