@@ -18,13 +18,17 @@
 //
 // The observer (observer.hpp) receives each accepted step with a callable that
 // builds its dense output on demand, and places every event inside the step
-// on it; it says when the run is over.
+// on it; it says when the run is over, and which changes of the flight's mode
+// (mode.hpp) its events made. The loop applies them to the run's mode before
+// the next step: the system the steppers evaluate receives the mode, and
+// nothing else changes it.
 #include <algorithm>
 #include <cmath>
 
-#include "force_model.hpp"
 #include "integrators/dense.hpp"
 #include "integrators/step_control.hpp"
+#include "mode.hpp"
+#include "rhs.hpp"
 #include "traj/problem.hpp"
 #include "traj/status.hpp"
 #include "traj/vec.hpp"
@@ -34,7 +38,7 @@ namespace traj {
 namespace driver_detail {
 
 // Hairer's starting step (Solving ODEs I, II.4).
-inline double initial_step(const System& f, const StateVec& x0, const StateVec& f0, const StepControl& c) {
+inline double initial_step(const Rhs& f, const StateVec& x0, const StateVec& f0, const StepControl& c) {
   const StateVec sc = (x0.cwiseAbs() * c.rtol).array() + c.atol;
   const double d0 = x0.cwiseQuotient(sc).norm(), d1 = f0.cwiseQuotient(sc).norm();
   double h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
@@ -47,17 +51,16 @@ inline double initial_step(const System& f, const StateVec& x0, const StateVec& 
 
 // The right-hand side for a step ending at `lim`: at (or, by rounding, past)
 // lim it is the left limit, so a step ending on burnout still sees the burn.
-inline auto left_at(const System& sys, double lim) {
-  return [&sys, lim](double t, const StateVec& x) -> StateVec {
-    return t >= lim ? sys.left_limit(lim, x) : sys(t, x);
-  };
+inline auto left_at(const Rhs& f, double lim) {
+  return [&f, lim](double t, const StateVec& x) -> StateVec { return t >= lim ? f.left_limit(lim, x) : f(t, x); };
 }
 
-// The next time the step must end on: max_time or a breakpoint of the system.
-inline double step_limit(const System& sys, const SolverDef& sd, double t) {
+// The next time the step must end on: max_time or a breakpoint of the system or of its mode.
+inline double step_limit(const Rhs& f, const SolverDef& sd, double t) {
   double lim = sd.max_time;
-  for (double b : sys.breakpoints())
-    if (b > t && b < lim) lim = b;
+  for (const std::vector<double>* bs : {&f.sys.breakpoints(), &f.mode.breakpoints})
+    for (double b : *bs)
+      if (b > t && b < lim) lim = b;
   return lim;
 }
 
@@ -77,13 +80,14 @@ struct DriveCounts {
 template <class Stepper, class Observer>
 class DriveLoop {
  public:
-  DriveLoop(const Problem& p, const System& sys, Observer& observer)
-      : sd_(p.solver), sys_(sys), observer_(observer), ctl_(Stepper::control(sd_.rtol, sd_.atol)), pi_(init_pi()) {
+  // f: the right-hand side in `mode`, the run's mode, which the loop changes as the observer reports.
+  DriveLoop(const Problem& p, const Rhs& f, FlightMode& mode, Observer& observer)
+      : sd_(p.solver), f_(f), mode_(mode), observer_(observer), ctl_(Stepper::control(sd_.rtol, sd_.atol)), pi_(init_pi()) {
     x_ = make_state(p.launch.position, p.launch.velocity, p.body.mass);
-    k1_ = sys(t_, x_);
+    k1_ = f(t_, x_);
     h_ = sd_.dt;
     if constexpr (Stepper::kAdaptive) {
-      h_ = sd_.initial_step > 0.0 ? sd_.initial_step : driver_detail::initial_step(sys, x_, k1_, ctl_);
+      h_ = sd_.initial_step > 0.0 ? sd_.initial_step : driver_detail::initial_step(f, x_, k1_, ctl_);
       ++evals_;  // initial_step's evaluation (also counted for a user's initial_step, as before the loops merged)
     }
     done_ = observer.starts_on_target();
@@ -95,7 +99,7 @@ class DriveLoop {
     if (done_ || stopped_) return false;
     if (t_ >= sd_.max_time) return stop(Status::max_time);
     if (steps_ >= sd_.max_steps) return stop(Status::max_steps);
-    lim_ = driver_detail::step_limit(sys_, sd_, t_);
+    lim_ = driver_detail::step_limit(f_, sd_, t_);
     clipped_ = h_ >= lim_ - t_;
     hs_ = clipped_ ? lim_ - t_ : h_;
     // A step ending on a breakpoint sees the left limit there (the burn up to burnout).
@@ -151,8 +155,9 @@ class DriveLoop {
     };
     ++steps_;
     done_ = observer_.step(t_, t1, x_, k1_, x1, k_end, dense);
+    for (const ModeChange& c : observer_.mode_changes()) apply(mode_, c);
     x_ = x1;  // the step's start is no longer needed (the dense output is built by now, if at all)
-    // An event inside the step that changed the system (a deployment) ends the step on it, at (t1, x_).
+    // An event inside the step that changed the mode (a deployment) ends the step on it, at (t1, x_).
     const bool cut = !done_ && observer_.cut(t1, x_);
     if constexpr (Stepper::kAdaptive) {
       const double h_next = pi_.next(hs, en, true);
@@ -160,7 +165,7 @@ class DriveLoop {
     }
     t_ = t1;
     if (on_breakpoint_ || cut) {
-      k1_ = sys_(t_, x_);  // the derivative jumps at a breakpoint: FSAL does not carry over
+      k1_ = f_(t_, x_);  // the derivative jumps at a breakpoint: FSAL does not carry over
       ++evals_;
     } else {
       k1_ = k_end;
@@ -185,7 +190,8 @@ class DriveLoop {
   }
 
   const SolverDef& sd_;
-  const System& sys_;
+  const Rhs& f_;
+  FlightMode& mode_;
   Observer& observer_;
   StepControl ctl_;
   PiController pi_;
@@ -201,17 +207,17 @@ class DriveLoop {
 // the end of the run, or max_time, max_steps, step-size underflow or a
 // non-finite state ends it (then observer.finish(why, t, x)).
 template <class Stepper, class Observer>
-DriveCounts drive(const Problem& p, const System& sys, Observer& observer) {
-  DriveLoop<Stepper, Observer> loop(p, sys, observer);
+DriveCounts drive(const Problem& p, const Rhs& f, FlightMode& mode, Observer& observer) {
+  DriveLoop<Stepper, Observer> loop(p, f, mode, observer);
   Stepper stepper;
   StateVec x1, k_end;
   while (loop.prepare()) {
     const double t = loop.t(), hs = loop.hs();
     const double en = loop.on_breakpoint()
-                          ? stepper.attempt(driver_detail::left_at(sys, loop.limit()), t, loop.x(), loop.k1(), hs,
+                          ? stepper.attempt(driver_detail::left_at(f, loop.limit()), t, loop.x(), loop.k1(), hs,
                                             x1, k_end, loop.control())
-                          : stepper.attempt(sys, t, loop.x(), loop.k1(), hs, x1, k_end, loop.control());
-    loop.after(en, x1, k_end, [&](DenseSegment& seg) { stepper.dense(sys, t, hs, loop.x(), x1, seg); });
+                          : stepper.attempt(f, t, loop.x(), loop.k1(), hs, x1, k_end, loop.control());
+    loop.after(en, x1, k_end, [&](DenseSegment& seg) { stepper.dense(f, t, hs, loop.x(), x1, seg); });
   }
   return loop.finish();
 }

@@ -43,35 +43,48 @@ using LaneStepper = Dop853T<LaneState>;
 // ~90% of this file's compile time, and the call costs nothing measurable
 // beside an evaluation of the general models over eight lanes.
 TRAJ_LANE_TARGETS [[gnu::flatten, gnu::noinline]] LaneState rhs_general(const LaneSystem& sys, const Lanes& t,
-                                                                      const LaneState& x, const Lanes& lim) {
-  return sys.up_to(t, x, lim);
+                                                                      const LaneState& x, const Lanes& lim,
+                                                                      const LaneModes& modes) {
+  return sys.up_to(t, x, lim, modes);
 }
 
 TRAJ_LANE_TARGETS [[gnu::flatten, gnu::noinline]] void attempt_general(LaneStepper& st, const LaneSystem& sys,
-                                                                         const Lanes& t, const LaneState& x,
-                                                                         const LaneState& k1, const Lanes& h,
-                                                                         const Lanes& lim, LaneState& x1,
-                                                                         LaneState& k13, const LaneControl& c,
-                                                                         Lanes& en) {
-  en = st.attempt([&](Lanes tt, const LaneState& xx) { return rhs_general(sys, tt, xx, lim); }, t, x, k1, h, x1,
-                  k13, c);
+                                                                         const LaneModes& modes, const Lanes& t,
+                                                                         const LaneState& x, const LaneState& k1,
+                                                                         const Lanes& h, const Lanes& lim,
+                                                                         LaneState& x1, LaneState& k13,
+                                                                         const LaneControl& c, Lanes& en) {
+  en = st.attempt([&](Lanes tt, const LaneState& xx) { return rhs_general(sys, tt, xx, lim, modes); }, t, x, k1, h,
+                  x1, k13, c);
+}
+
+// The fast path's attempt, its right-hand side inlined. flatten, as
+// attempt_general: every function that takes a Lanes by value must be inlined
+// into its clone, since a call to an uncloned one passes the vectors in
+// another instruction set's convention (-Wpsabi; a crash, seen when the
+// inliner left Dop853T::attempt out of line here).
+TRAJ_LANE_TARGETS [[gnu::flatten, gnu::noinline]] void attempt_fast(LaneStepper& st, const LaneSystem& sys,
+                                                                      const Lanes& t, const LaneState& x,
+                                                                      const LaneState& k1, const Lanes& h,
+                                                                      LaneState& x1, LaneState& k13,
+                                                                      const LaneControl& c, Lanes& en) {
+  en = st.attempt([&](Lanes, const LaneState& xx) { return sys.fast(xx); }, t, x, k1, h, x1, k13, c);
 }
 
 // lim: each lane's step limit when its step ends on a breakpoint (the
-// left limit there, as drive()'s left_at), +inf otherwise.
+// left limit there, as drive()'s left_at), +inf otherwise; modes: each lane's flight mode.
 TRAJ_LANE_TARGETS [[gnu::noinline]] void attempt_lanes(LaneStepper& st, const LaneSystem& sys,
-                                                                       const Lanes& t, const LaneState& x,
-                                                                       const LaneState& k1, const Lanes& h,
-                                                                       const Lanes& lim, LaneState& x1,
-                                                                       LaneState& k13, const LaneControl& c,
-                                                                       Lanes& en) {
+                                                       const LaneModes& modes, const Lanes& t, const LaneState& x,
+                                                       const LaneState& k1, const Lanes& h, const Lanes& lim,
+                                                       LaneState& x1, LaneState& k13, const LaneControl& c,
+                                                       Lanes& en) {
   // The path is decided once per step: each stepper instance then inlines
   // one right-hand side (measured: the general pass inlined beside the fast
   // one made a golf ball's plain-drag step ~3x slower).
   if (sys.fast_path() != FastPath::none) {
-    en = st.attempt([&](Lanes, const LaneState& xx) { return sys.fast(xx); }, t, x, k1, h, x1, k13, c);
+    attempt_fast(st, sys, t, x, k1, h, x1, k13, c, en);
   } else {
-    attempt_general(st, sys, t, x, k1, h, lim, x1, k13, c, en);
+    attempt_general(st, sys, modes, t, x, k1, h, lim, x1, k13, c, en);
   }
 }
 
@@ -83,6 +96,8 @@ struct Lane {
   std::size_t index = 0;
   const Problem* p = nullptr;
   System* sys = nullptr;  // solve_many's, alive for the whole run
+  FlightMode mode;        // the run's mode, which its loop changes (the lanes' evaluation reads it)
+  std::optional<Rhs> rhs;  // *sys in `mode`
   std::optional<FlightObserver> tracker;
   std::optional<DriveLoop<Dop853, FlightObserver>> loop;
   Dop853 one;  // this lane's stages, for the dense output of its step
@@ -93,7 +108,13 @@ class Lanes8 {
  public:
   Lanes8(std::span<const Problem> problems, std::span<Summary> out, const std::vector<std::size_t>& queue,
          std::vector<System>& systems)
-      : problems_(problems), out_(out), queue_(queue), systems_(systems), sys_(kLanesOf, systems.front()) {}
+      : problems_(problems), out_(out), queue_(queue), systems_(systems), sys_(kLanesOf, systems.front()) {
+    // Every lane evaluates, an idle one too: its system and mode always belong together.
+    for (int l = 0; l < kLanes; ++l) {
+      lanes_[l].mode = systems.front().launch_mode();
+      modes_[l] = &lanes_[l].mode;
+    }
+  }
 
   void run() {
     for (int l = 0; l < kLanes; ++l) start(l);
@@ -102,7 +123,7 @@ class Lanes8 {
       for (const Lane& ln : lanes_) any = any || ln.active;
       if (!any) return;
       Lanes en;
-      attempt_lanes(stepper_, sys_, t_, x_, k1_, h_, lim_, x1_, k13_, ctl_, en);
+      attempt_lanes(stepper_, sys_, modes_, t_, x_, k1_, h_, lim_, x1_, k13_, ctl_, en);
       for (int l = 0; l < kLanes; ++l) {
         Lane& ln = lanes_[l];
         if (!ln.active) continue;
@@ -111,7 +132,7 @@ class Lanes8 {
         const double t = loop.t(), hs = loop.hs();
         loop.after(en[l], x1, k_end, [&](DenseSegment& seg) {
           stepper_.copy_lane(l, ln.one);
-          ln.one.dense(*ln.sys, t, hs, loop.x(), x1, seg);
+          ln.one.dense(*ln.rhs, t, hs, loop.x(), x1, seg);
         });
         if (loop.prepare()) {
           load(l);
@@ -135,10 +156,13 @@ class Lanes8 {
       const Problem& p = *ln.p;
       ln.loop.reset();
       ln.tracker.reset();
+      ln.rhs.reset();
       ln.sys = &systems_[k];
+      ln.mode = ln.sys->launch_mode();
+      ln.rhs.emplace(Rhs{*ln.sys, ln.mode});
       const StateVec x0 = make_state(p.launch.position, p.launch.velocity, p.body.mass);
-      ln.tracker.emplace(p, *ln.sys, 0.0, kNoSamples, x0, DownrangeGrid{}, kNoRows);
-      ln.loop.emplace(p, *ln.sys, *ln.tracker);
+      ln.tracker.emplace(p, *ln.rhs, 0.0, kNoSamples, x0, DownrangeGrid{}, kNoRows);
+      ln.loop.emplace(p, *ln.rhs, ln.mode, *ln.tracker);
       if (ln.loop->prepare()) {
         sys_.set_lane(l, *ln.sys);
         ctl_.rtol.set(l, ln.loop->control().rtol);
@@ -148,6 +172,7 @@ class Lanes8 {
         return;
       }
       finish(ln);
+      sys_.set_lane(l, *ln.sys);  // idle from here on: the lane's system with its mode
     }
   }
 
@@ -175,6 +200,7 @@ class Lanes8 {
   std::size_t next_ = 0;
   std::vector<System>& systems_;  // systems_[k]: queue_[k]'s
   LaneSystem sys_;
+  LaneModes modes_{};  // each lane's run's mode (lanes_[l].mode)
   LaneStepper stepper_;
   LaneControl ctl_;
   Lanes t_ = 0.0, h_ = 0.0, lim_ = 0.0;

@@ -1,8 +1,10 @@
 #pragma once
 // The one event finder: locates the events of a list of definitions
 // (event_def.hpp) inside each accepted step on the step's dense output, the
-// same way for every definition of a form, and applies their actions. It
-// knows no feature: the features register their events (flight_events.cpp,
+// same way for every definition of a form, and carries out their actions:
+// a jump of the state it hands to the driver (cut()), a change of the
+// flight's mode it reports (mode_changes(): the driver applies it, mode.hpp);
+// the system itself it never changes. It knows no feature: the features register their events (flight_events.cpp,
 // forces/thrust.cpp, forces/recovery.cpp). Private to the core.
 //
 // A step is searched in this order, so that each result can use the ones before:
@@ -25,8 +27,9 @@
 
 #include "event_def.hpp"
 #include "events.hpp"
-#include "force_model.hpp"
 #include "integrators/dense.hpp"
+#include "mode.hpp"
+#include "rhs.hpp"
 #include "traj/forces/thrust.hpp"
 #include "traj/result.hpp"
 #include "traj/vec.hpp"
@@ -51,15 +54,11 @@ class EventFinder {
     StateVec x_end;
   };
 
-  EventFinder(std::vector<EventDef> defs, System& sys, Summary& s)
-      : defs_(std::move(defs)), sys_(sys), s_(s), occurred_(defs_.size(), false), listed_once_(defs_.size(), false) {
-    const RecoveryForce* rec = sys_.recovery();
-    if (rec) {
-      for (std::size_t i = 0; i < rec->devices().size(); ++i) {
-        deploy_at_.push_back(rec->deployed_at(i));
-        applied_.push_back(rec->deployed_at(i) < kNever);  // deployed from the start (System's)
-      }
-    }
+  // f: the right-hand side in the run's mode, at launch f.mode.
+  EventFinder(std::vector<EventDef> defs, const Rhs& f, Summary& s)
+      : defs_(std::move(defs)), f_(f), s_(s), occurred_(defs_.size(), false), listed_once_(defs_.size(), false),
+        recovery_(f.sys.recovery()), deploy_at_(f.mode.deployed_at) {
+    for (double at : deploy_at_) applied_.push_back(at < kNever);  // deployed from the start (a known time)
     for (std::size_t i = 0; i < defs_.size(); ++i) {
       const EventDef& e = defs_[i];
       if (e.splits) {
@@ -111,7 +110,7 @@ class EventFinder {
       const double v = x0[rate];
       const double sign = e.direction == Crossing::rising ? 1.0 : -1.0;
       const bool heading =
-          sign * v > 0.0 || (v == 0.0 && (e.direction == Crossing::any || sign * sys_(0.0, x0)[rate] >= 0.0));
+          sign * v > 0.0 || (v == 0.0 && (e.direction == Crossing::any || sign * f_(0.0, x0)[rate] >= 0.0));
       if (heading) return e.terminal;
     }
     return std::nullopt;
@@ -123,6 +122,7 @@ class EventFinder {
   Outcome step(double t0, double t1_full, const StateVec& x0, const StateVec& x1_full, const StateVec& f1_full,
                Dense& dense) {
     listed_.clear();
+    changes_.clear();
     jump_t_ = kNever;
     Outcome out;
     // 1. The splitting event on the whole step.
@@ -154,7 +154,7 @@ class EventFinder {
     const bool cut = t1 < t1_full;
     if (cut) {
       cut_x_ = dense().at(t1);
-      cut_f_ = sys_(t1, cut_x_);
+      cut_f_ = f_(t1, cut_x_);
     }
     const StateVec& x1 = cut ? cut_x_ : x1_full;
     const StateVec& f1 = cut ? cut_f_ : f1_full;
@@ -241,6 +241,10 @@ class EventFinder {
 
   // The events of the last step to list, in time order.
   const std::vector<Listed>& listed() const { return listed_; }
+
+  // The changes of the flight's mode the last step's events made, in the
+  // order they occurred: the driver applies them before the next step.
+  const std::vector<ModeChange>& mode_changes() const { return changes_; }
 
   // A jump of the state inside the last step (a separation): its time (kNever: none) and the state after it.
   double jump_time() const { return jump_t_; }
@@ -362,7 +366,7 @@ class EventFinder {
       jump_t_ = t;
       jump_x_ = x;
     }
-    if (std::holds_alternative<LeaveRail>(e.action)) sys_.leave_rail(t);  // landing near the pad later is not back on it
+    if (std::holds_alternative<LeaveRail>(e.action)) changes_.push_back(LeftRail{t});
     occur(i, Occurrence{t, x});
     return true;
   }
@@ -422,21 +426,23 @@ class EventFinder {
 
   void apply_deploy(std::size_t d) {
     applied_[d] = true;
-    sys_.deploy(d, deploy_at_[d]);
+    changes_.push_back(Deployed{d, deploy_at_[d], recovery_->devices()[d].inflation_time});
   }
 
   // The lists below hold each definition by its form (the constructor sorts
   // them), so a get_if on a definition of a list never fails.
   std::vector<EventDef> defs_;
-  System& sys_;
+  const Rhs& f_;
   Summary& s_;
   std::vector<char> occurred_, listed_once_;
   std::size_t split_ = kNone, rows_ = kNone;
   std::vector<std::size_t> triggers_, planes_, at_end_;
   std::optional<double> level_;  // the repeating level's next level
   long row_k_ = 1;
+  const RecoveryForce* recovery_;  // the devices (nullptr: none)
   std::vector<double> deploy_at_;  // s, each recovery device's deployment (infinity: not triggered)
-  std::vector<char> applied_;      // whether the system has it
+  std::vector<char> applied_;      // whether it is in mode_changes() (or the launch mode) yet
+  std::vector<ModeChange> changes_;
   std::vector<Listed> listed_;
   double split_t_ = kNever;  // s, the splitting event's time in the current step (kNever: none)
   double jump_t_ = kNever;

@@ -19,8 +19,8 @@
 
 #include "event_def.hpp"
 #include "events.hpp"
-#include "force_model.hpp"
 #include "integrators/dense.hpp"
+#include "rhs.hpp"
 #include "traj/problem.hpp"
 #include "traj/result.hpp"
 #include "traj/vec.hpp"
@@ -29,10 +29,10 @@ namespace traj {
 
 class Extremes {
  public:
-  Extremes(const Problem& p, const System& sys, const StateVec& x0) : sys_(sys) {
+  Extremes(const Problem& p, const Rhs& f, const StateVec& x0) : f_(f) {
     max_speed_ = velocity(x0).norm();
-    if (p.drag) max_mach_ = sys.mach(x0);
-    max_acceleration_ = acceleration(sys(0.0, x0));  // the launch instant counts (a drop: g at t = 0)
+    if (p.drag) max_mach_ = f.mach(x0);
+    max_acceleration_ = acceleration(f(0.0, x0));  // the launch instant counts (a drop: g at t = 0)
   }
 
   // An accepted step from (t0, x0), f0 = dx/dt there (the right limit), to
@@ -41,7 +41,7 @@ class Extremes {
   void step(double t0, double t1, const StateVec& x0, const StateVec& f0, const StateVec& x1, const StateVec& f1,
             Dense& dense) {
     max_speed_ = std::max(max_speed_, velocity(x1).norm());
-    if (max_mach_) max_mach_ = std::max(*max_mach_, sys_.mach(x1));
+    if (max_mach_) max_mach_ = std::max(*max_mach_, f_.mach(x1));
     max_acceleration_ = std::max(max_acceleration_, acceleration(f1));
     if (!(t1 > t0)) return;
     inside_speed(t0, t1, x0, f0, x1, f1, dense);
@@ -52,7 +52,7 @@ class Extremes {
   // The run's end at x counts too; then the summary's fields.
   void finish(const StateVec& x, Summary& s) {
     max_speed_ = std::max(max_speed_, velocity(x).norm());
-    if (max_mach_) max_mach_ = std::max(*max_mach_, sys_.mach(x));
+    if (max_mach_) max_mach_ = std::max(*max_mach_, f_.mach(x));
     s.max_speed = max_speed_;
     s.max_mach = max_mach_;
     s.max_acceleration = max_acceleration_;
@@ -86,15 +86,15 @@ class Extremes {
                    const StateVec& f1, Dense& dense) {
     const double d = kDifference * (t1 - t0);  // s
     const auto rate = [&](const StateVec& x, const StateVec& f) {  // dM/dt along dx/dt = f
-      return (sys_.mach(x + d * f) - sys_.mach(x - d * f)) / (2.0 * d);
+      return (f_.mach(x + d * f) - f_.mach(x - d * f)) / (2.0 * d);
     };
     if (!(rate(x0, f0) > 0.0 && rate(x1, f1) < 0.0)) return;
     const DenseSegment& seg = dense();
-    const auto g = [&](double t) { return (sys_.mach(seg.at(t + d)) - sys_.mach(seg.at(t - d))) / (2.0 * d); };
+    const auto g = [&](double t) { return (f_.mach(seg.at(t + d)) - f_.mach(seg.at(t - d))) / (2.0 * d); };
     const double ga = g(t0), gb = g(t1);
     if (!(ga > 0.0 && gb < 0.0)) return;
     const double t = brent_root(g, t0, t1, ga, gb, kEventTol);
-    max_mach_ = std::max(*max_mach_, sys_.mach(seg.at(t)));
+    max_mach_ = std::max(*max_mach_, f_.mach(seg.at(t)));
   }
 
   template <class Dense>
@@ -116,12 +116,12 @@ class Extremes {
     };
     const double t = brent_root(g, t0, t1, ga, gb, kEventTol);
     const StateVec x = dense().at(t);
-    max_acceleration_ = std::max(max_acceleration_, acceleration(sys_(t, x)));
+    max_acceleration_ = std::max(max_acceleration_, acceleration(f_(t, x)));
   }
 
   static constexpr double kDifference = 1e-6;  // central-difference step, a fraction of the step
 
-  const System& sys_;
+  const Rhs& f_;
   double max_speed_ = 0.0;
   std::optional<double> max_mach_;
   double max_acceleration_ = 0.0;

@@ -44,7 +44,7 @@ std::vector<EventDef> flight_events(const Problem& p) {
   return out;
 }
 
-std::vector<EventDef> downrange_events(const Problem& p, const System& sys, const StateVec& x0,
+std::vector<EventDef> downrange_events(const Problem& p, const Rhs& f, const StateVec& x0,
                                        const DownrangeGrid& grid, const DownrangeSink& rows) {
   if (!rows || !(grid.every > 0.0)) return {};
   // The distances k * every up to the last one <= to.
@@ -73,7 +73,7 @@ std::vector<EventDef> downrange_events(const Problem& p, const System& sys, cons
     if (k > last) return std::nullopt;
     return distances.time(k);
   };
-  e.record = [&sys, &rows](Summary&, const Occurrence& o) { rows(o.level, Sample{o.t, o.x, sys.diagnostics(o.t, o.x), {}}); };
+  e.record = [&f, &rows](Summary&, const Occurrence& o) { rows(o.level, Sample{o.t, o.x, f.diagnostics(o.t, o.x), {}}); };
   return {e};
 }
 

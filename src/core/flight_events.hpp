@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "event_def.hpp"
-#include "force_model.hpp"
+#include "rhs.hpp"
 #include "traj/problem.hpp"
 #include "traj/solve.hpp"
 
@@ -15,9 +15,9 @@ namespace traj {
 std::vector<EventDef> flight_events(const Problem& p);
 
 // The downrange rows: horizontal distances k * every from x0 along the
-// azimuth, each a row of `rows`; the last one asked for (a finite `to`) ends the run.
+// azimuth, each a row of `rows` (with f's diagnostics); the last one asked for (a finite `to`) ends the run.
 // None when `rows` is empty or every is not > 0.
-std::vector<EventDef> downrange_events(const Problem& p, const System& sys, const StateVec& x0,
+std::vector<EventDef> downrange_events(const Problem& p, const Rhs& f, const StateVec& x0,
                                        const DownrangeGrid& grid, const DownrangeSink& rows);
 
 }  // namespace traj

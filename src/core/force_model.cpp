@@ -42,11 +42,14 @@ SystemT<T>::SystemT(const Problem& p)
       if (const auto* lin = std::get_if<LinearDrag>(&p.drag->model)) body.emplace(*lin, p.body.area, p.body.diameter);
     }
     forces_.emplace_back(RecoveryForce(p.recovery, std::move(body)));
-    // Deployments at a known time: from the start.
+    // Deployments at a known time: in the mode from the start.
+    launch_mode_.deployed_at.assign(p.recovery.size(), kNever);
     for (std::size_t i = 0; i < p.recovery.size(); ++i) {
       const RecoveryDevice& d = p.recovery[i];
-      if (d.kind == DeployKind::time) deploy(i, d.time + d.delay);
-      if (d.kind == DeployKind::ejection && ejection_ < kNever) deploy(i, ejection_ + d.delay);
+      const double at = d.kind == DeployKind::time                           ? d.time + d.delay
+                        : d.kind == DeployKind::ejection && ejection_ < kNever ? ejection_ + d.delay
+                                                                               : kNever;
+      if (at < kNever) apply(launch_mode_, Deployed{i, at, d.inflation_time});
     }
   }
   if (p.has_coriolis()) forces_.emplace_back(CoriolisForce(*p.earth));
@@ -96,25 +99,6 @@ const RecoveryForce* SystemT<T>::recovery() const
 }
 
 template <class T>
-void SystemT<T>::add_breakpoint(double t) {
-  breakpoints_.insert(std::upper_bound(breakpoints_.begin(), breakpoints_.end(), t), t);
-}
-
-template <class T>
-void SystemT<T>::deploy(std::size_t i, double t)
-  requires(!kIsLanes<T>)
-{
-  for (ForceModel& f : forces_) {
-    if (auto* r = std::get_if<RecoveryForce>(&f)) {
-      r->deploy(i, t);
-      add_breakpoint(t);
-      const double ti = r->devices()[i].inflation_time;
-      if (ti > 0.0) add_breakpoint(t + ti);
-    }
-  }
-}
-
-template <class T>
 double SystemT<T>::mach(const StateVec& x) const
   requires(!kIsLanes<T>)
 {
@@ -130,8 +114,6 @@ double SystemT<T>::mach(const StateVec& x) const
 template SystemT<double>::SystemT(const Problem&);
 template bool SystemT<double>::plain_drag(const Problem&);
 template const RecoveryForce* SystemT<double>::recovery() const;
-template void SystemT<double>::add_breakpoint(double);
-template void SystemT<double>::deploy(std::size_t, double);
 template double SystemT<double>::mach(const StateVec&) const;
 
 }  // namespace traj

@@ -23,6 +23,7 @@
 #include "forces/recovery.hpp"
 #include "forces/standard_drag.hpp"
 #include "forces/thrust.hpp"
+#include "mode.hpp"
 #include "number.hpp"
 #include "traj/atmosphere.hpp"
 #include "traj/problem.hpp"
@@ -141,14 +142,19 @@ class SystemT {
   // the only forces, in constant air and a uniform wind.
   static bool plain_drag(const Problem& p);
 
-  // Inline, so that steppers keep plain drag's evaluation in registers.
-  StateOf<T> operator()(T t, const StateOf<T>& x) const {
+  // dx/dt at (t, x) in the flight's mode (mode.hpp). Inline, so that
+  // steppers keep plain drag's evaluation in registers.
+  StateOf<T> operator()(T t, const StateOf<T>& x, const ModeOf<T>& mode) const {
     switch (fast_) {
       case Fast::drag: return simple_drag<false>(x);
       case Fast::drag_lift: return simple_drag<true>(x);
       case Fast::none: break;
     }
-    return eval_general(t, x, nullptr, MaskOf<T>{});
+    if constexpr (kIsLanes<T>) {
+      return eval_general(t, x, mode, nullptr, MaskOf<T>{});
+    } else {
+      return eval_general(t, x, &mode, nullptr, MaskOf<T>{});
+    }
   }
   // The fast path's evaluation alone (fast_path() != FastPath::none), for
   // a stepper that decides the path once per step rather than per stage.
@@ -158,51 +164,49 @@ class SystemT {
   }
   // dx/dt, at a lane's step limit `lim` (a breakpoint; +inf: none) and past
   // it the left limit there, as drive() evaluates a step that ends on a breakpoint.
-  StateOf<T> up_to(T t, const StateOf<T>& x, T lim) const
+  StateOf<T> up_to(T t, const StateOf<T>& x, T lim, const LaneModes& modes) const
     requires kIsLanes<T>
   {
-    if (fast_ != Fast::none) return (*this)(t, x);  // no breakpoints
+    if (fast_ != Fast::none) return (*this)(t, x, modes);  // no breakpoints
     const MaskOf<T> past = t >= lim;
-    return eval_general(select(past, lim, t), x, nullptr, past);
+    return eval_general(select(past, lim, t), x, modes, nullptr, past);
   }
 
-  Diagnostics diagnostics(double t, const StateVec& x, bool left = false) const
+  Diagnostics diagnostics(double t, const StateVec& x, const FlightMode& mode, bool left = false) const
     requires(!kIsLanes<T>)
   {
     Diagnostics d;
-    eval_general(t, x, &d, left);
+    eval_general(t, x, &mode, &d, left);
     return d;
   }
   // Mach number of the air-relative velocity at state x: |v - wind(r)| / c(y).
   double mach(const StateVec& x) const
     requires(!kIsLanes<T>);
   // dx/dt just before t (differs from operator() only at a breakpoint).
-  StateVec left_limit(double t, const StateVec& x) const
+  StateVec left_limit(double t, const StateVec& x, const FlightMode& mode) const
     requires(!kIsLanes<T>)
   {
-    if (fast_ != Fast::none) return (*this)(t, x);
-    return eval_general(t, x, nullptr, true);
+    if (fast_ != Fast::none) return (*this)(t, x, mode);
+    return eval_general(t, x, &mode, nullptr, true);
   }
 
-  // Times (s) where the right-hand side is not smooth; the driver ends steps on them.
+  // Times (s) where the right-hand side is not smooth whatever the mode
+  // (the mode's own: FlightMode::breakpoints); the driver ends steps on them.
   const std::vector<double>& breakpoints() const { return breakpoints_; }
+  // The mode at launch: the devices deployed at a known time (a time, the
+  // ejection) deployed from the start.
+  const FlightMode& launch_mode() const
+    requires(!kIsLanes<T>)
+  {
+    return launch_mode_;
+  }
   const std::optional<LaunchGuide>& guide() const
     requires(!kIsLanes<T>)
   {
     return guide_.value;
   }
-  // The rocket left the rail at t: from then on the rail no longer guides it.
-  void leave_rail(double t)
-    requires(!kIsLanes<T>)
-  {
-    if (guide_.value) guide_.value->left_rail = t;
-  }
-
-  // The recovery devices (none: nullptr), and switching device i on at time t
-  // (its deployment and the end of its inflation become breakpoints).
+  // The recovery devices (none: nullptr).
   const RecoveryForce* recovery() const
-    requires(!kIsLanes<T>);
-  void deploy(std::size_t i, double t)
     requires(!kIsLanes<T>);
   // s, the rocket's ejection (the last stage's burnout + delay; infinity without one).
   double ejection_time() const { return ejection_; }
@@ -214,10 +218,12 @@ class SystemT {
   // One pass with the models' apply() inlined (flatten: measured ~25% fewer
   // instructions per evaluation than a call per model), a single division by
   // the mass and direct stores.
-  [[gnu::flatten]] StateOf<T> eval_general(T t, const StateOf<T>& x, Diagnostics* diag, MaskOf<T> left) const {
+  [[gnu::flatten]] StateOf<T> eval_general(T t, const StateOf<T>& x, const ModeRefOf<T>& mode, Diagnostics* diag,
+                                           MaskOf<T> left) const {
     ForceInputsT<T> in;
     in.t = t;
     in.left = left;
+    in.mode = mode;
     in.r = Vec3Of<T>(x[kPosX], x[kPosY], x[kPosZ]);
     in.v = Vec3Of<T>(x[kVelX], x[kVelY], x[kVelZ]);
     in.mass = x[kMass];
@@ -253,7 +259,8 @@ class SystemT {
         if (!g) continue;
         Vec3 a(lane_of(dx[kVelX], l), lane_of(dx[kVelY], l), lane_of(dx[kVelZ], l));
         Vec3 v(lane_of(in.v[0], l), lane_of(in.v[1], l), lane_of(in.v[2], l));
-        g->constrain(lane_of(t, l), Vec3(lane_of(in.r[0], l), lane_of(in.r[1], l), lane_of(in.r[2], l)), a, v);
+        g->constrain(lane_of(t, l), Vec3(lane_of(in.r[0], l), lane_of(in.r[1], l), lane_of(in.r[2], l)),
+                     mode_of(mode, l).left_rail, a, v);
         for (int i = 0; i < 3; ++i) {
           set_lane_of(dx[i], l, v[i]);
           set_lane_of(dx[3 + i], l, a[i]);
@@ -284,6 +291,8 @@ class SystemT {
     }
   }
   static void set_lane_of(double& x, int, double v) { x = v; }
+  static const FlightMode& mode_of(const FlightMode* m, int) { return *m; }
+  static const FlightMode& mode_of(const LaneModes& m, int l) { return *m[l]; }
   static void set_lane_of(Lanes& x, int l, double v) { x.set(l, v); }
 
   // The same forces as the general pass for plain drag, and optionally a
@@ -316,7 +325,6 @@ class SystemT {
     return dx;
   }
 
-  void add_breakpoint(double t);
 
   T gravity_ = 9.8;    // m/s^2
   T cd_scale_ = 1.0;   // DragDef::cd_scale (1 without drag)
@@ -331,6 +339,7 @@ class SystemT {
   PerTrajectory<T, std::optional<LaunchGuide>> guide_;
   std::vector<double> breakpoints_;  // one trajectory's (the ensemble's lanes each use their own System's)
   double ejection_ = kNever;
+  FlightMode launch_mode_;  // one trajectory's (launch_mode())
   using Fast = FastPath;
   Fast fast_ = Fast::none;
   Vec3Of<T> lift_{};  // kg/m, 1/2 rho A C_L sign(omega) along the spin axis

@@ -14,20 +14,20 @@
 
 namespace traj {
 
-extern template DriveCounts drive<Dopri5, FlightObserver>(const Problem&, const System&, FlightObserver&);
-extern template DriveCounts drive<Dop853, FlightObserver>(const Problem&, const System&, FlightObserver&);
-extern template DriveCounts drive<FixedStep<Rk4>, FlightObserver>(const Problem&, const System&, FlightObserver&);
-extern template DriveCounts drive<FixedStep<Euler>, FlightObserver>(const Problem&, const System&, FlightObserver&);
+extern template DriveCounts drive<Dopri5, FlightObserver>(const Problem&, const Rhs&, FlightMode&, FlightObserver&);
+extern template DriveCounts drive<Dop853, FlightObserver>(const Problem&, const Rhs&, FlightMode&, FlightObserver&);
+extern template DriveCounts drive<FixedStep<Rk4>, FlightObserver>(const Problem&, const Rhs&, FlightMode&, FlightObserver&);
+extern template DriveCounts drive<FixedStep<Euler>, FlightObserver>(const Problem&, const Rhs&, FlightMode&, FlightObserver&);
 
 // Integrates p with its solver.method (the one dispatch over the closed set of methods).
-inline DriveCounts drive_method(const Problem& p, const System& sys, FlightObserver& tr) {
+inline DriveCounts drive_method(const Problem& p, const Rhs& f, FlightMode& mode, FlightObserver& tr) {
   switch (p.solver.method) {
-    case Method::dopri5: return drive<Dopri5>(p, sys, tr);
-    case Method::dop853: return drive<Dop853>(p, sys, tr);
-    case Method::rk4: return drive<FixedStep<Rk4>>(p, sys, tr);
-    case Method::euler: return drive<FixedStep<Euler>>(p, sys, tr);
+    case Method::dopri5: return drive<Dopri5>(p, f, mode, tr);
+    case Method::dop853: return drive<Dop853>(p, f, mode, tr);
+    case Method::rk4: return drive<FixedStep<Rk4>>(p, f, mode, tr);
+    case Method::euler: return drive<FixedStep<Euler>>(p, f, mode, tr);
   }
-  return drive<Dopri5>(p, sys, tr);  // unreachable: every Method is listed above
+  return drive<Dopri5>(p, f, mode, tr);  // unreachable: every Method is listed above
 }
 
 }  // namespace traj

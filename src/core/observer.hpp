@@ -3,14 +3,17 @@
 // event finder over the features' event definitions, the sampler of the
 // output rows and the running extremes, around each accepted step. It knows
 // no feature itself: each registers its events (flight_events.hpp,
-// forces/thrust.hpp, forces/recovery.hpp). Private to the core.
+// forces/thrust.hpp, forces/recovery.hpp). It changes neither the system nor
+// the mode: it reports the mode's changes (mode_changes()) to the driver.
+// Private to the core.
 #include <string>
 #include <vector>
 
 #include "event_finder.hpp"
 #include "extremes.hpp"
 #include "flight_events.hpp"
-#include "force_model.hpp"
+#include "mode.hpp"
+#include "rhs.hpp"
 #include "sampler.hpp"
 #include "traj/problem.hpp"
 #include "traj/result.hpp"
@@ -21,13 +24,13 @@ namespace traj {
 
 class FlightObserver {
  public:
-  FlightObserver(const Problem& p, System& sys, double interval, const SampleSink& sink, const StateVec& x0,
+  // f: the right-hand side in the run's mode (the driver's, which it changes between steps).
+  FlightObserver(const Problem& p, const Rhs& f, double interval, const SampleSink& sink, const StateVec& x0,
                  const DownrangeGrid& range = {}, const DownrangeSink& rows = {})
-      : x0_(x0), finder_(events_of(p, sys, x0, range, rows), sys, s_), sampler_(sys, interval, sink),
-        extremes_(p, sys, x0) {
+      : x0_(x0), finder_(events_of(p, f, x0, range, rows), f, s_), sampler_(f, interval, sink), extremes_(p, f, x0) {
     s_.solver = SolverKind::numeric;
     s_.final_state = {0.0, x0};
-    const LaunchGuide* guide = sys.guide() ? &*sys.guide() : nullptr;
+    const LaunchGuide* guide = f.sys.guide() ? &*f.sys.guide() : nullptr;
     if (p.rocket) s_.rocket = rocket_summary(*p.rocket, guide, x0);
     held_ = guide && guide->liftoff > 0.0;
     event_rows_ = p.rocket || !p.recovery.empty();
@@ -73,6 +76,9 @@ class FlightObserver {
   // at its end, at (t, x): the driver continues from there.
   bool cut(double& t, StateVec& x) { return finder_.cut(t, x); }
 
+  // After step(): the changes of the flight's mode its events made, for the driver to apply.
+  const std::vector<ModeChange>& mode_changes() const { return finder_.mode_changes(); }
+
   // The run ended at (t, x): on the target plane (impact), on the ground, or for another reason.
   void finish(Status why, double t, const StateVec& x) {
     const char* name = why == Status::impact ? "impact" : why == Status::ground ? "ground" : "";
@@ -92,13 +98,14 @@ class FlightObserver {
   Summary& summary() { return s_; }
 
  private:
-  static std::vector<EventDef> events_of(const Problem& p, const System& sys, const StateVec& x0,
+  static std::vector<EventDef> events_of(const Problem& p, const Rhs& f, const StateVec& x0,
                                          const DownrangeGrid& range, const DownrangeSink& rows) {
+    const System& sys = f.sys;
     std::vector<EventDef> defs = flight_events(p);
     auto add = [&](std::vector<EventDef> more) {
       for (EventDef& e : more) defs.push_back(std::move(e));
     };
-    add(downrange_events(p, sys, x0, range, rows));
+    add(downrange_events(p, f, x0, range, rows));
     if (p.rocket) add(rocket_events(*p.rocket, sys.guide() ? &*sys.guide() : nullptr, sys.ejection_time()));
     if (const RecoveryForce* r = sys.recovery()) add(recovery_events(r->devices()));
     return defs;

@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-#include "force_model.hpp"
+#include "rhs.hpp"
 #include "integrators/dense.hpp"
 #include "sample_grid.hpp"
 #include "traj/solve.hpp"
@@ -15,14 +15,14 @@ namespace traj {
 
 class Sampler {
  public:
-  Sampler(const System& sys, double interval, const SampleSink& sink)
-      : sys_(sys), interval_(interval), grid_(interval), sink_(sink) {}
+  Sampler(const Rhs& f, double interval, const SampleSink& sink)
+      : f_(f), interval_(interval), grid_(interval), sink_(sink) {}
 
   // A row at (t, x), named after its event (empty: a grid sample or the run's end).
   void emit(double t, const StateVec& x, std::string_view event = {}) {
     ++samples_;
     last_ = t;
-    if (sink_) sink_(Sample{t, x, sys_.diagnostics(t, x), std::string(event)});
+    if (sink_) sink_(Sample{t, x, f_.diagnostics(t, x), std::string(event)});
   }
 
   // The grid samples up to t_end (excluded when strict_end: an event row
@@ -42,7 +42,7 @@ class Sampler {
   double last_time() const { return last_; }  // s, of the last row
 
  private:
-  const System& sys_;
+  const Rhs& f_;
   double interval_;
   SampleGrid grid_;
   const SampleSink& sink_;

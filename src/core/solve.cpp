@@ -111,10 +111,12 @@ std::string_view closed_form_blocker(const Problem& p) {
 
 Summary integrate(const Problem& p, double interval, const SampleSink& sink, const DownrangeGrid& grid,
                   const DownrangeSink& rows) {
-  System sys(p);  // the tracker switches recovery devices on
+  const System sys(p);
+  FlightMode mode = sys.launch_mode();  // the driver applies the events' changes to it
+  const Rhs f{sys, mode};
   const StateVec x0 = make_state(p.launch.position, p.launch.velocity, p.body.mass);
-  FlightObserver tr(p, sys, interval, sink, x0, grid, rows);
-  const DriveCounts n = drive_method(p, sys, tr);
+  FlightObserver tr(p, f, interval, sink, x0, grid, rows);
+  const DriveCounts n = drive_method(p, f, mode, tr);
   Summary s = std::move(tr.summary());
   complete_numeric(p, n, s);
   return s;

@@ -105,7 +105,7 @@ TEST(StandardDragTest, RetardationMatchesTheBallisticsForm) {
   EXPECT_NEAR(s.problem.atmosphere.constant.density, 1.2250, 1e-4);
   const System sys(s.problem);
   const StateVec x0 = make_state(s.problem.launch.position, s.problem.launch.velocity, s.problem.body.mass);
-  const double a_si = -sys(0.0, x0)[3];  // m/s^2, drag alone along x
+  const double a_si = -sys(0.0, x0, sys.launch_mode())[3];  // m/s^2, drag alone along x
   const double v_ft = 2650.0, mach = 2650.0 * 0.3048 / s.problem.atmosphere.constant.speed_of_sound;
   const double cd = io::standard_drag_function("G1")->at_x(mach);
   const double rho_ratio = s.problem.atmosphere.constant.density / 1.2250;
@@ -114,7 +114,8 @@ TEST(StandardDragTest, RetardationMatchesTheBallisticsForm) {
   // With air at twice the density the deceleration doubles (no fixed reference density).
   io::Scenario dense = s;
   dense.problem.atmosphere.constant.density *= 2.0;
-  EXPECT_NEAR(-System(dense.problem)(0.0, x0)[3], 2.0 * a_si, 1e-12 * a_si);
+  const System dense_sys(dense.problem);
+  EXPECT_NEAR(-dense_sys(0.0, x0, dense_sys.launch_mode())[3], 2.0 * a_si, 1e-12 * a_si);
 }
 
 TEST(StandardDragTest, TerminalVelocityBalancesGravity) {

@@ -84,7 +84,8 @@ TEST(EnsembleTest, LanesTakeEveryDop853Problem) {
 }
 
 // The lanes' right-hand side against each lane's System, bit for bit, at
-// three states; lane l flies problem ps[l].
+// three states, in each lane's own mode (its devices deployed at 0.1 l s, off
+// the rail at 0.05 s: the lanes read each lane's mode); lane l flies problem ps[l].
 void expect_lanes_equal_system(const std::vector<Problem>& ps, const std::string& what) {
   std::vector<System> one;
   one.reserve(ps.size());
@@ -93,6 +94,14 @@ void expect_lanes_equal_system(const std::vector<Problem>& ps, const std::string
   for (int l = 0; l < kLanes; ++l) {
     ASSERT_TRUE(f.same_kind(one[l])) << what << " lane " << l;
     f.set_lane(l, one[l]);
+  }
+  std::vector<FlightMode> mode(kLanes);
+  LaneModes modes{};
+  for (int l = 0; l < kLanes; ++l) {
+    mode[l] = one[l].launch_mode();
+    for (double& at : mode[l].deployed_at) at = std::min(at, 0.1 * l);
+    mode[l].left_rail = 0.05;
+    modes[l] = &mode[l];
   }
   const double m = ps[0].body.mass;
   for (const StateVec& x0 : {make_state(Vec3(0, 0, 0), Vec3(70, 15, 0), m),
@@ -107,9 +116,9 @@ void expect_lanes_equal_system(const std::vector<Problem>& ps, const std::string
       x.set_lane(l, xl);
       t.set(l, 0.25 * l);
     }
-    const LaneState dx = f(t, x);
+    const LaneState dx = f(t, x, modes);
     for (int l = 0; l < kLanes; ++l) {
-      const StateVec want = one[l](t[l], x.lane(l));
+      const StateVec want = one[l](t[l], x.lane(l), mode[l]);
       for (int i = 0; i < 8; ++i) {
         EXPECT_EQ(dx[i][l], want[i]) << what << " lane " << l << " i " << i;
       }

@@ -40,10 +40,18 @@ Problem vacuum_up() {
 double rising_root(double level) { return (kVy - std::sqrt(kVy * kVy - 2 * kG * level)) / kG; }
 double falling_root(double level) { return (kVy + std::sqrt(kVy * kVy - 2 * kG * level)) / kG; }
 
+// One run's system and mode, and the right-hand side in that mode.
+struct FlightRun {
+  explicit FlightRun(const Problem& p) : sys(p), mode(sys.launch_mode()) {}
+  const System sys;
+  FlightMode mode;
+  const Rhs f{sys, mode};
+};
+
 // The smallest observer around the finder: the events it lists, in order.
 class TestObserver {
  public:
-  TestObserver(std::vector<EventDef> defs, System& sys) : finder_(std::move(defs), sys, s_) {}
+  TestObserver(std::vector<EventDef> defs, const Rhs& f) : finder_(std::move(defs), f, s_) {}
   bool starts_on_target() { return false; }
   template <class Dense>
   bool step(double t0, double t1, const StateVec& x0, const StateVec&, const StateVec& x1, const StateVec& f1,
@@ -54,6 +62,7 @@ class TestObserver {
     return out.ended.has_value();
   }
   bool cut(double& t, StateVec& x) { return finder_.cut(t, x); }
+  const std::vector<ModeChange>& mode_changes() const { return finder_.mode_changes(); }
   void finish(Status why, double t, const StateVec& x) {
     s_.status = why;
     s_.final_state = {t, x};
@@ -93,9 +102,9 @@ EventDef level(std::string name, double y, Crossing c) {
 
 TEST(EventFinderTest, LocatesAKnownRootToTheTolerance) {
   const Problem p = vacuum_up();
-  System sys(p);
-  TestObserver obs({apex(), level("up", 3.0, Crossing::rising), level("down", 3.0, Crossing::falling)}, sys);
-  drive<Dop853>(p, sys, obs);
+  FlightRun run(p);
+  TestObserver obs({apex(), level("up", 3.0, Crossing::rising), level("down", 3.0, Crossing::falling)}, run.f);
+  drive<Dop853>(p, run.f, run.mode, obs);
   ASSERT_NE(obs.event("up"), nullptr);
   ASSERT_NE(obs.event("down"), nullptr);
   EXPECT_NEAR(obs.event("up")->point->t, rising_root(3.0), kTimeTol);
@@ -106,7 +115,7 @@ TEST(EventFinderTest, LocatesAKnownRootToTheTolerance) {
 
 TEST(EventFinderTest, DirectionFiltersTheCrossings) {
   const Problem p = vacuum_up();
-  System sys(p);
+  FlightRun run(p);
   EventDef any = level("any", 2.0, Crossing::any);
   any.once = false;
   any.listed = false;  // listed once only: counted through record
@@ -116,8 +125,8 @@ TEST(EventFinderTest, DirectionFiltersTheCrossings) {
     ++count;
     times.push_back(o.t);
   };
-  TestObserver obs({apex(), level("rising", 2.0, Crossing::rising), level("falling", 2.0, Crossing::falling), any}, sys);
-  drive<Dop853>(p, sys, obs);
+  TestObserver obs({apex(), level("rising", 2.0, Crossing::rising), level("falling", 2.0, Crossing::falling), any}, run.f);
+  drive<Dop853>(p, run.f, run.mode, obs);
   ASSERT_NE(obs.event("rising"), nullptr);
   ASSERT_NE(obs.event("falling"), nullptr);
   EXPECT_NEAR(obs.event("rising")->point->t, rising_root(2.0), kTimeTol);
@@ -130,12 +139,12 @@ TEST(EventFinderTest, DirectionFiltersTheCrossings) {
 
 TEST(EventFinderTest, ATerminalEventEndsTheRunWithItsStatus) {
   const Problem p = vacuum_up();
-  System sys(p);
+  FlightRun run(p);
   EventDef plane = level("plane", 1.0, Crossing::falling);
   plane.terminal = Status::ground;
   plane.snap = true;
-  TestObserver obs({apex(), plane, level("later", -1.0, Crossing::falling)}, sys);
-  drive<Dop853>(p, sys, obs);
+  TestObserver obs({apex(), plane, level("later", -1.0, Crossing::falling)}, run.f);
+  drive<Dop853>(p, run.f, run.mode, obs);
   EXPECT_EQ(obs.summary().status, Status::ground);
   EXPECT_NEAR(obs.summary().final_state.t, falling_root(1.0), kTimeTol);
   EXPECT_EQ(position(obs.summary().final_state.x).y(), 1.0);  // snapped onto the level
@@ -144,13 +153,13 @@ TEST(EventFinderTest, ATerminalEventEndsTheRunWithItsStatus) {
 
 TEST(EventFinderTest, AStateJumpTakesEffectAtItsTime) {
   const Problem p = vacuum_up();
-  System sys(p);
+  FlightRun run(p);
   EventDef drop;
   drop.name = "drop";
   drop.g = AtTime{0.5};
   drop.action = DropMass{0.5};
-  TestObserver obs({drop}, sys);
-  drive<Dop853>(p, sys, obs);
+  TestObserver obs({drop}, run.f);
+  drive<Dop853>(p, run.f, run.mode, obs);
   ASSERT_NE(obs.event("drop"), nullptr);
   EXPECT_EQ(obs.event("drop")->point->t, 0.5);
   EXPECT_EQ(mass(obs.event("drop")->point->x), kMass - 0.5);  // its point: after the jump
@@ -175,13 +184,13 @@ TEST(EventFinderTest, AModeChangeTakesEffectAfterTheEvent) {
   deployed.g = AtDeployment{0};
   EventDef plane = level("ground", 0.0, Crossing::falling);
   plane.terminal = Status::impact;
-  System sys(p);
-  TestObserver obs({apex(), trigger, deployed, plane}, sys);
-  drive<Dop853>(p, sys, obs);
+  FlightRun run(p);
+  TestObserver obs({apex(), trigger, deployed, plane}, run.f);
+  drive<Dop853>(p, run.f, run.mode, obs);
   const double t3 = falling_root(3.0);
   ASSERT_NE(obs.event("deployed"), nullptr);
   EXPECT_NEAR(obs.event("deployed")->point->t, t3, kTimeTol);
-  EXPECT_NEAR(sys.recovery()->deployed_at(0), t3, kTimeTol);
+  EXPECT_NEAR(run.mode.deployed_at[0], t3, kTimeTol);  // the run's mode, changed by the driver
   // Up to the event the fall is free: the speed there is vacuum's.
   EXPECT_NEAR(velocity(obs.event("deployed")->point->x).y(), kVy - kG * t3, kStateTol);
   // After it the chute's drag slows the fall: the ground is reached later than in vacuum.

@@ -170,12 +170,13 @@ TEST(MagnusTest, ModelWithCdFitOwnsTheDrag) {
   EXPECT_NEAR(f.x(), -q_a * 0.3738, q_a * kForceRel);
   // The System leaves DragForce out: total horizontal force is the fit's drag only.
   const System sys(p);
-  const StateVec dx = sys(0.0, make_state(Vec3::Zero(), v, p.body.mass));
+  const StateVec dx = sys(0.0, make_state(Vec3::Zero(), v, p.body.mass), sys.launch_mode());
   EXPECT_NEAR(dx[3] * p.body.mass, -q_a * 0.3738, q_a * kForceRel);
   // Opting out keeps drag.cd.
   p.spin->use_model_cd = false;
   EXPECT_FALSE(magnus_owns_drag(p));
-  const StateVec dx2 = System(p)(0.0, make_state(Vec3::Zero(), v, p.body.mass));
+  const System sys2(p);
+  const StateVec dx2 = sys2(0.0, make_state(Vec3::Zero(), v, p.body.mass), sys2.launch_mode());
   EXPECT_NEAR(dx2[3] * p.body.mass, -q_a * 0.5, q_a * kForceRel);
 }
 

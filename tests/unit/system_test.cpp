@@ -13,6 +13,16 @@
 namespace traj {
 namespace {
 
+// dx/dt, and the diagnostics, in the flight's mode at launch.
+StateVec at_launch(const Problem& p, double t, const StateVec& x) {
+  const System sys(p);
+  return sys(t, x, sys.launch_mode());
+}
+Diagnostics diagnostics_at_launch(const Problem& p, const StateVec& x) {
+  const System sys(p);
+  return sys.diagnostics(0.0, x, sys.launch_mode());
+}
+
 constexpr double kRelTol = 1e-14;  // dimensionless: the same formula, up to rounding
 
 Problem plain(const DragDef& drag) {
@@ -32,7 +42,7 @@ void expect_same_rhs(const Problem& fast) {
   for (const StateVec& x : {make_state(Vec3(0, 0, 0), Vec3(70, 15, 0), 0.0459),
                             make_state(Vec3(30, 8, -2), Vec3(-5, -20, 4), 0.0459),
                             make_state(Vec3(0, 1, 0), Vec3(1, -0.5, 3), 0.0459)}) {
-    const StateVec fa = a(0.5, x), fb = b(0.5, x);
+    const StateVec fa = a(0.5, x, a.launch_mode()), fb = b(0.5, x, b.launch_mode());
     for (int i = 0; i < kStateDim; ++i) {
       EXPECT_NEAR(fa[i], fb[i], kRelTol * (1.0 + std::fabs(fb[i]))) << "component " << i;
     }
@@ -67,7 +77,7 @@ TEST(SystemTest, ConstantCdDragFormula) {
   const Vec3 u = Vec3(70, 15, 0) - p.wind.velocity;
   const double c = 0.5 * p.atmosphere.constant.density * p.body.area * 0.25 / p.body.mass;
   const Vec3 a = -c * u.norm() * u - Vec3(0, p.gravity, 0);
-  const StateVec f = System(p)(0.0, x);
+  const StateVec f = at_launch(p, 0.0, x);
   for (int i = 0; i < 3; ++i) {
     EXPECT_NEAR(f[i], x[3 + i], 0.0);
     EXPECT_NEAR(f[3 + i], a[i], kRelTol * a.norm());
@@ -120,24 +130,24 @@ TEST(SystemTest, CdScaleMultipliesEveryModelsBodyDrag) {
   for (auto& [name, p] : cases) {
     SCOPED_TRACE(name);
     const StateVec x = make_state(Vec3(0, 0, 0), v, p.body.mass);
-    const StateVec f1 = System(p)(0.0, x);
-    const double cd1 = System(p).diagnostics(0.0, x).cd;
+    const StateVec f1 = at_launch(p, 0.0, x);
+    const double cd1 = diagnostics_at_launch(p, x).cd;
     p.drag->cd_scale = kScale;
-    const StateVec fs = System(p)(0.0, x);
+    const StateVec fs = at_launch(p, 0.0, x);
     for (int i = 3; i < 6; ++i) {
       const double g_i = i == 4 ? -p.gravity : 0.0;
       EXPECT_NEAR(fs[i] - g_i, kScale * (f1[i] - g_i), kRelTol * 10 * std::fabs(f1[i] - g_i)) << i;
     }
     EXPECT_GT(cd1, 0.0);
-    EXPECT_NEAR(System(p).diagnostics(0.0, x).cd, kScale * cd1, kRelTol * cd1);
+    EXPECT_NEAR(diagnostics_at_launch(p, x).cd, kScale * cd1, kRelTol * cd1);
   }
   // A deployed device replacing the body's drag: its drag alone, the same at any scale.
   replaced.recovery[0].time = 0.0;
   const StateVec x = make_state(Vec3(0, 0, 0), v, replaced.body.mass);
   replaced.drag->cd_scale = 1.0;
-  const StateVec f1 = System(replaced)(1.0, x);
+  const StateVec f1 = at_launch(replaced, 1.0, x);
   replaced.drag->cd_scale = kScale;
-  const StateVec fs = System(replaced)(1.0, x);
+  const StateVec fs = at_launch(replaced, 1.0, x);
   for (int i = 3; i < 6; ++i) EXPECT_NEAR(fs[i], f1[i], kRelTol * (1.0 + std::fabs(f1[i]))) << i;
 }
 

@@ -3,6 +3,7 @@
 // one trajectory (T = double) or kLanes of them (T = Lanes; number.hpp). The
 // models receive this snapshot; they never look up the atmosphere or the
 // wind themselves (JSBSim's Inputs pattern). Private to the core.
+#include "mode.hpp"
 #include "number.hpp"
 #include "traj/result.hpp"
 #include "traj/atmosphere.hpp"
@@ -44,6 +45,7 @@ struct ForceInputsT {
   T mass;             // kg
   AirOf<T> air;
   MaskOf<T> left{};   // evaluate the left limit at a breakpoint (e.g. thrust just before burnout)
+  ModeRefOf<T> mode{};  // the flight's mode (mode.hpp), each lane's in lanes; never null in an evaluation
 
   // One lane's inputs (T = Lanes), for a model evaluated lane by lane.
   ForceInputsT<double> lane(int l) const
@@ -58,6 +60,7 @@ struct ForceInputsT {
     in.mass = mass[l];
     in.air = air.lane(l);
     in.left = left[l] != 0;
+    in.mode = mode[l];
     return in;
   }
 };

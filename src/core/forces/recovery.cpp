@@ -5,10 +5,9 @@
 namespace traj {
 
 RecoveryForce::RecoveryForce(std::vector<RecoveryDevice> devices, std::optional<DragForce> body)
-    : devices_(std::move(devices)), at_(devices_.size(), std::numeric_limits<double>::infinity()), body_(std::move(body)) {}
+    : devices_(std::move(devices)), body_(std::move(body)) {}
 
-double RecoveryForce::opened(std::size_t i, double t, bool left) const {
-  const double t0 = at_[i];
+double RecoveryForce::opened(std::size_t i, double t0, double t, bool left) const {
   if (t < t0 || (left && t == t0)) return 0.0;
   const double ti = devices_[i].inflation_time;
   if (ti <= 0.0) return 1.0;
@@ -18,7 +17,7 @@ double RecoveryForce::opened(std::size_t i, double t, bool left) const {
 void RecoveryForce::apply(const ForceInputs& in, ForceSum& sum, Diagnostics* diag) const {
   double cd_area = 0.0, body_left = 1.0;
   for (std::size_t i = 0; i < devices_.size(); ++i) {
-    const double f = opened(i, in.t, in.left);
+    const double f = opened(i, in.mode->deployed_at[i], in.t, in.left);
     cd_area += f * devices_[i].cd_area;
     if (devices_[i].replaces_body_drag) body_left = std::min(body_left, 1.0 - f);
   }

@@ -1,8 +1,8 @@
 #pragma once
-// The recovery devices' drag and their deployment state (definitions:
-// include/traj/forces/recovery.hpp). The tracker switches a device on when
-// it locates its trigger (System::deploy); before that it adds nothing.
-// Private to the core.
+// The recovery devices' drag (definitions: include/traj/forces/recovery.hpp).
+// Whether and when each device deployed is the flight's mode (mode.hpp,
+// FlightMode::deployed_at): the event finder locates its trigger, the driver
+// switches it on; before that it adds nothing. Private to the core.
 #include <limits>
 #include <optional>
 #include <vector>
@@ -23,14 +23,11 @@ class RecoveryForce {
   using Lane = ByLane<RecoveryForce>;  // in SIMD lanes: lane by lane
 
   const std::vector<RecoveryDevice>& devices() const { return devices_; }
-  double deployed_at(std::size_t i) const { return at_[i]; }
-  void deploy(std::size_t i, double t) { at_[i] = t; }
 
  private:
-  // 0 before deployment, rising linearly to 1 over the inflation time.
-  double opened(std::size_t i, double t, bool left) const;
+  // 0 before deployment at t0, rising linearly to 1 over the inflation time.
+  double opened(std::size_t i, double t0, double t, bool left) const;
   std::vector<RecoveryDevice> devices_;
-  std::vector<double> at_;  // s, deployment time (infinity: not yet)
   std::optional<DragForce> body_;
 };
 

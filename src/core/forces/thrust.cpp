@@ -174,7 +174,7 @@ void ThrustForce::apply(const ForceInputs& in, ForceSum& sum, Diagnostics* diag)
   sum.mass_rate += mass_rate;
 }
 
-void LaunchGuide::constrain(double t, const Vec3& r, Vec3& accel, Vec3& vel_rate) const {
+void LaunchGuide::constrain(double t, const Vec3& r, double left_rail, Vec3& accel, Vec3& vel_rate) const {
   if (t < liftoff) {  // on the pad: the pad carries the weight
     accel.setZero();
     vel_rate.setZero();

@@ -48,9 +48,9 @@ struct LaunchGuide {
   Vec3 direction = Vec3::UnitY();
   double rail_length = 0.0;    // m
   double liftoff = 0.0;        // s, held (dx/dt = 0 for position and velocity) before this
-  double left_rail = kNever;   // s, the rail exit once the tracker has located it (System::leave_rail)
   bool on_rail(const Vec3& r) const { return (r - origin).dot(direction) < rail_length; }
-  void constrain(double t, const Vec3& r, Vec3& accel, Vec3& vel_rate) const;
+  // left_rail: s, the rail exit once located (the flight's mode, FlightMode::left_rail).
+  void constrain(double t, const Vec3& r, double left_rail, Vec3& accel, Vec3& vel_rate) const;
 };
 
 // The rocket's summary at launch: totals, stage 1 ignited, the liftoff time.

@@ -3,6 +3,6 @@
 
 namespace traj {
 
-template DriveCounts drive<Dopri5, FlightObserver>(const Problem&, const System&, FlightObserver&);
+template DriveCounts drive<Dopri5, FlightObserver>(const Problem&, const Rhs&, FlightMode&, FlightObserver&);
 
 }  // namespace traj

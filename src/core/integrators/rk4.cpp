@@ -3,6 +3,6 @@
 
 namespace traj {
 
-template DriveCounts drive<FixedStep<Rk4>, FlightObserver>(const Problem&, const System&, FlightObserver&);
+template DriveCounts drive<FixedStep<Rk4>, FlightObserver>(const Problem&, const Rhs&, FlightMode&, FlightObserver&);
 
 }  // namespace traj
