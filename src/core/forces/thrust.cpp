@@ -12,7 +12,11 @@ namespace traj {
 
 namespace {
 
-constexpr double kStillSpeed = 1e-9;   // m/s: below this the thrust points along the launch direction
+// m/s, the air-relative speed along the launch direction from which a
+// stable rocket points into the relative wind (docs/physics.md "Rocket
+// attitude"); below it its attitude turns from the launch direction toward
+// the relative wind as (that speed / this)^2.
+constexpr double kWeathercockSpeed = 15.0;
 constexpr double kLiftoffTol = 1e-13;  // s, liftoff time tolerance
 constexpr int kLiftoffScan = 16;       // sign checks per curve segment when looking for liftoff
 
@@ -140,8 +144,23 @@ double liftoff_time(const StageDef& first, double m0, double gravity, const Vec3
   return kNever;
 }
 
-ThrustForce::ThrustForce(RocketDef def, const Vec3& direction)
-    : def_(std::move(def)), direction_(direction), clock_(stage_clock(def_)) {}
+ThrustForce::ThrustForce(RocketDef def, const Vec3& origin, const Vec3& direction)
+    : def_(std::move(def)), origin_(origin), direction_(direction), clock_(stage_clock(def_)) {}
+
+Vec3 ThrustForce::attitude(const ForceInputs& in) const {
+  // On the pad and the rail: the launch direction.
+  if (def_.rail_length > 0.0 && in.t < in.mode->left_rail && (in.r - origin_).dot(direction_) < def_.rail_length)
+    return direction_;
+  // Off it: into the relative wind, once the air flows from ahead (a rocket still, or falling back before
+  // its thrust builds up, points the way it was launched).
+  const double along = in.v_rel.dot(direction_);
+  if (!(along > 0.0)) return direction_;
+  const Vec3 wind_dir = in.v_rel / in.speed_rel;
+  const double s = along / kWeathercockSpeed;
+  if (s >= 1.0) return wind_dir;
+  const Vec3 a = direction_ + (s * s) * (wind_dir - direction_);
+  return a / a.norm();
+}
 
 void ThrustForce::apply(const ForceInputs& in, ForceSum& sum, Diagnostics* diag) const {
   double thrust = 0.0, mass_rate = 0.0;
@@ -166,11 +185,7 @@ void ThrustForce::apply(const ForceInputs& in, ForceSum& sum, Diagnostics* diag)
   }
   if (diag) diag->thrust = thrust;
   if (thrust == 0.0) return;
-  // Along the flight path once moving forward; along the launch direction while (nearly) still or
-  // moving backwards (a rocket falling before its thrust builds up still points the way it was launched).
-  const double speed = in.v.norm();
-  const Vec3 dir = speed > kStillSpeed && in.v.dot(direction_) > 0.0 ? Vec3(in.v / speed) : direction_;
-  sum.force += thrust * dir;
+  sum.force += thrust * attitude(in);
   sum.mass_rate += mass_rate;
 }
 
@@ -187,7 +202,7 @@ void add_rocket(const Problem& p, std::vector<ForceModel>& forces, std::vector<d
                 std::optional<LaunchGuide>& guide) {
   const RocketDef& r = *p.rocket;
   const Vec3 d = p.launch.direction;
-  forces.emplace_back(ThrustForce(r, d));
+  forces.emplace_back(ThrustForce(r, p.launch.position, d));
   const std::vector<StageClock> clock = stage_clock(r);
   for (std::size_t i = 0; i < r.stages.size(); ++i) {
     const StageClock& k = clock[i];

@@ -20,21 +20,27 @@ double propellant_burned(const StageDef& s, double t);
 // the launch mass m0 (kg).
 double liftoff_time(const StageDef& first, double m0, double gravity, const Vec3& direction);
 
-// The burning stage's thrust along the velocity while it has a forward
-// component (v . d > 0), else (at rest, or falling back before the thrust
-// builds) along the launch direction d; mass falls at its burn rate. Between
+// The burning stage's thrust along the rocket's attitude (attitude()); mass
+// falls at its burn rate. Between
 // a burnout and the next ignition nothing burns. (The mass a spent stage
 // takes with it at separation is a jump of the state: the tracker's.)
 class ThrustForce {
  public:
-  ThrustForce(RocketDef def, const Vec3& direction);
+  ThrustForce(RocketDef def, const Vec3& origin, const Vec3& direction);
   void apply(const ForceInputs& in, ForceSum& sum, Diagnostics* diag) const;
   using Lane = ByLane<ThrustForce>;  // in SIMD lanes: lane by lane
   const RocketDef& def() const { return def_; }
   const std::vector<StageClock>& clock() const { return clock_; }
+  // The unit vector the rocket points along (docs/physics.md "Rocket
+  // attitude"): the launch direction d on the pad and the rail; off it, a
+  // stable rocket weathercocks into the air-relative velocity v_rel, fully
+  // from kWeathercockSpeed (thrust.cpp) and turning from d toward it below;
+  // d again while v_rel . d <= 0 (still, or falling back).
+  Vec3 attitude(const ForceInputs& in) const;
 
  private:
   RocketDef def_;
+  Vec3 origin_;     // m, launch point (the foot of the rail)
   Vec3 direction_;  // unit launch direction
   std::vector<StageClock> clock_;
 };
