@@ -103,6 +103,7 @@ Warnings::~Warnings() {
     std::fprintf(stderr, "traj: warning: %zu more runs that never reach the target plane\n", unreached_ - kShown);
   }
   if (failed_ > kShown) std::fprintf(stderr, "traj: warning: %zu more failed %s\n", failed_ - kShown, items_.c_str());
+  if (at_launch_ > kShown) std::fprintf(stderr, "traj: warning: %zu more flights that end at launch\n", at_launch_ - kShown);
 }
 
 void Warnings::line(std::size_t& count, const std::string& text) {
@@ -140,6 +141,9 @@ bool Warnings::result(const io::Scenario& s, const Summary& sum) {
   if (const std::optional<std::string> why = io::unreached_reason(s, sum)) {
     line(unreached_, fmt::format("{}: {}: {}", s.source, s.name, *why));
     return true;
+  }
+  if (const std::optional<std::string> why = io::launch_end_reason(s, sum)) {
+    line(at_launch_, fmt::format("{}: {}: {}", s.source, s.name, *why));
   }
   return false;
 }

@@ -45,7 +45,7 @@ class Warnings {
   void line(std::size_t& count, const std::string& text);
   mutable std::mutex m_;
   std::string items_;
-  std::size_t settings_ = 0, incomplete_ = 0, unreached_ = 0, failed_ = 0;
+  std::size_t settings_ = 0, incomplete_ = 0, unreached_ = 0, failed_ = 0, at_launch_ = 0;
 };
 
 // --shard K/M (sweep, montecarlo): this process computes the K-th of M

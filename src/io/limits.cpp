@@ -47,6 +47,10 @@ std::optional<std::string> incomplete_reason(const Scenario& s, const Summary& s
     case Status::step_underflow:
       return fmt::format("the step size fell below solver.min_step {:g} s at t = {:g} s", solver.min_step, t);
     case Status::non_finite: return fmt::format("the state became non-finite at t = {:g} s", t);
+    case Status::no_liftoff:
+      return fmt::format("the rocket never lifts off: its first stage burns out at t = {:g} s without its thrust ever "
+                         "exceeding its weight along the launch direction (lighten it, or give it a stronger motor)",
+                         t);
     default: return std::nullopt;
   }
 }
@@ -54,6 +58,15 @@ std::optional<std::string> incomplete_reason(const Scenario& s, const Summary& s
 }  // namespace traj::io
 
 namespace traj::io {
+
+std::optional<std::string> launch_end_reason(const Scenario& s, const Summary& sum) {
+  if (sum.status != Status::impact || sum.final_state.t != 0.0) return std::nullopt;
+  const Vec3& v = s.problem.launch.velocity;
+  const char* how = v.isZero() ? "at rest" : v.y() < 0.0 ? "downward" : "level";
+  return fmt::format("the flight ends at launch: launched {} from the target plane y={} (give launch.angle above 0, "
+                     "or launch.height above target.height)",
+                     how, detail::show_quantity(s.problem.target.height, Dim::length, s.units));
+}
 
 std::optional<std::string> unreached_reason(const Scenario& s, const Summary& sum) {
   if (sum.status != Status::ground) return std::nullopt;

@@ -525,6 +525,7 @@ Scenario derive(const ScenarioValues& v) {
   }
 
   note_inert_settings(v, s);
+  note_implausible(c, s);
 
   // Limits the user left out follow from the problem (traj/flight_time.hpp).
   s.explicit_max_time = v.solver.max_time.has_value();

@@ -33,4 +33,8 @@ void derive_mass_rate(const Checker& c, const ScenarioValues& v, Problem& p);
 // After rocket: rocket.delay (the ejection) and p.recovery; warnings into s.
 void derive_recovery(const Checker& c, const ScenarioValues& v, Scenario& s);
 
+// A warning in s.warnings for each value far outside its field's plausible
+// range (plausible.cpp).
+void note_implausible(const Checker& c, Scenario& s);
+
 }  // namespace traj::io::detail

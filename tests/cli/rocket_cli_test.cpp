@@ -85,7 +85,8 @@ TEST(RocketCliTest, RealMotorFromSharedDir) {
 TEST(RocketCliTest, NoLiftoffIsAStatus) {
   const RunResult r = run_traj(
       {"summary", "-"}, R"({"body":{"mass":90},"rocket":{"propellant_mass":10,"burn_rate":1,"exhaust_velocity":500}})");
-  ASSERT_EQ(r.rc, 0) << r.err;
+  ASSERT_EQ(r.rc, 5) << r.err;  // incomplete: the question (how high, how far) has no answer
+  EXPECT_NE(r.err.find("incomplete (no_liftoff): the rocket never lifts off"), std::string::npos) << r.err;
   EXPECT_NE(r.out.find("\"status\":\"no_liftoff\""), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("liftoff_time"), std::string::npos) << r.out;
 }

@@ -37,17 +37,24 @@ nlohmann::json run_all(const Extreme& e) {
   summary = js[0];
   const std::string status = summary.value("status", "");
   // A run that could not finish says so: exit 5 and one warning line (docs/scenario-format.md "Exit codes and warnings").
-  const bool incomplete = status == "non_finite" || status == "step_underflow" ||
+  const bool incomplete = status == "non_finite" || status == "step_underflow" || status == "no_liftoff" ||
                           (status == "max_steps" && std::string(e.scenario).find("max_steps") == std::string::npos) ||
                           (status == "max_time" && std::string(e.scenario).find("max_time") == std::string::npos);
   const int want = incomplete ? 5 : 0;
   EXPECT_EQ(s.rc, want) << s.err;
-  if (incomplete) {
-    EXPECT_NE(s.err.find("traj: warning: -: "), std::string::npos) << s.err;
-    EXPECT_EQ(lines(s.err).size(), 1u) << s.err;
-  } else {
-    EXPECT_TRUE(s.err.empty()) << s.err;
+  // Besides: a warning line for each value outside its plausible range, and for a flight that ends at launch.
+  std::size_t said_incomplete = 0;
+  for (const std::string& l : lines(s.err)) {
+    EXPECT_EQ(l.rfind("traj: warning: -: ", 0), 0u) << l;
+    if (l.find(": incomplete (") != std::string::npos) {
+      ++said_incomplete;
+    } else {
+      EXPECT_TRUE(l.find(" is outside the plausible ") != std::string::npos ||
+                  l.find(": the flight ends at launch: ") != std::string::npos)
+          << l;
+    }
   }
+  EXPECT_EQ(said_incomplete, incomplete ? 1u : 0u) << s.err;
   EXPECT_NE(std::find(e.statuses.begin(), e.statuses.end(), status), e.statuses.end()) << "status " << status;
   const bool degraded = status == "non_finite";
   expect_finite_summary(summary, "summary");

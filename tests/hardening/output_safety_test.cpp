@@ -74,7 +74,7 @@ TEST(OutputSafetyTest, FailingRunCreatesNoFile) {
 TEST(OutputSafetyTest, FailingRunKeepsThePreviousFile) {
   TempDir d;
   const fs::path out = d.path / "shot.json";
-  ASSERT_EQ(run_traj({"summary", "-o", out.string(), "--set", "launch.speed=10"}).rc, 0);
+  ASSERT_EQ(run_traj({"summary", "-o", out.string(), "--set", "launch.speed=10", "--set", "launch.angle=45"}).rc, 0);
   const std::string before = slurp(out);
   ASSERT_FALSE(before.empty());
   const RunResult r = run_traj({"summary", "-o", out.string(), "--set", "launch.speed=10", "--set", "gravity=0"});
@@ -84,7 +84,7 @@ TEST(OutputSafetyTest, FailingRunKeepsThePreviousFile) {
 }
 
 TEST(OutputSafetyTest, FullDeviceIsExit3) {
-  const RunResult r = run_traj({"run", "-o", "/dev/full", "--set", "launch.speed=10"});
+  const RunResult r = run_traj({"run", "-o", "/dev/full", "--set", "launch.speed=10", "--set", "launch.angle=45"});
   EXPECT_EQ(r.rc, 3);
   EXPECT_TRUE(r.out.empty());
   EXPECT_NE(r.err.find("/dev/full: write error: No space left on device"), std::string::npos) << r.err;
@@ -94,7 +94,7 @@ TEST(OutputSafetyTest, FullDeviceIsExit3) {
 
 TEST(OutputSafetyTest, StdoutOnFullDeviceIsExit3) {
   for (const char* cmd : {"summary", "run"}) {
-    const RunResult r = shell(std::string("'") + TRAJ_EXE + "' " + cmd + " --set launch.speed=10 >/dev/full");
+    const RunResult r = shell(std::string("'") + TRAJ_EXE + "' " + cmd + " --set launch.speed=10 --set launch.angle=45 >/dev/full");
     EXPECT_EQ(r.rc, 3) << cmd;
     EXPECT_NE(r.err.find("stdout: write error: No space left on device"), std::string::npos) << r.err;
     EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
@@ -103,7 +103,7 @@ TEST(OutputSafetyTest, StdoutOnFullDeviceIsExit3) {
 
 TEST(OutputSafetyTest, DirectoryAsOutputIsExit3AndLeavesNoTemporary) {
   TempDir d;
-  const RunResult r = run_traj({"summary", "-o", d.path.string(), "--set", "launch.speed=10"});
+  const RunResult r = run_traj({"summary", "-o", d.path.string(), "--set", "launch.speed=10", "--set", "launch.angle=45"});
   EXPECT_EQ(r.rc, 3);
   EXPECT_NE(r.err.find("Is a directory"), std::string::npos) << r.err;
   for (const auto& e : fs::directory_iterator(d.path.parent_path())) {

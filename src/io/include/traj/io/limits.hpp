@@ -32,7 +32,8 @@ void check_row_count(const Scenario& s, double interval, std::string_view origin
 
 // Why a run did not give the answer that was asked, or empty when it did:
 // a default limit reached (solver.max_time or max_steps the user did not
-// set), a step-size underflow or a non-finite state. A limit the user set
+// set), a step-size underflow, a non-finite state, or a rocket that never
+// lifts off (no_liftoff). A limit the user set
 // and reached is a result, not a failure. The CLI warns and exits 5.
 std::optional<std::string> incomplete_reason(const Scenario& s, const Summary& sum);
 
@@ -40,5 +41,10 @@ std::optional<std::string> incomplete_reason(const Scenario& s, const Summary& s
 // incomplete: the target plane lies above the apex (status ground), for the
 // closed form and the integrator alike. The CLI warns and exits 6 (no solution).
 std::optional<std::string> unreached_reason(const Scenario& s, const Summary& sum);
+
+// Why an impact is probably not what was meant, or empty: the flight ended at
+// launch (t = 0), launched level or downward from the target plane. The CLI
+// warns; the exit code stays 0 (the answer is exact: range 0).
+std::optional<std::string> launch_end_reason(const Scenario& s, const Summary& sum);
 
 }  // namespace traj::io
