@@ -7,10 +7,13 @@
 // (no pad, no rail: the launch guide is traj's alone and would need its
 // liftoff root and rail-exit kink rebuilt on the Odeint side), so both sides
 // integrate one ODE: thrust T(t) linear between the curve's points along
-// the velocity, mass falling at m_prop T / I_total, quadratic drag, gravity.
+// the rocket's attitude (docs/physics.md "Rocket attitude": without wind, the
+// velocity, turned smoothly from the launch direction below 15 m/s along it), mass
+// falling at m_prop T / I_total, quadratic drag, gravity.
 // traj's driver ends steps on the curve's points (its breakpoints); the
 // Odeint side does the same with a controlled dopri5 stepped to each point,
 // then its dense-output dopri5 from burnout to impact.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -66,8 +69,9 @@ inline traj::Problem problem(double tol, traj::Method method = traj::Method::dop
 
 using OdeState = std::array<double, 7>;  // x, y, z, vx, vy, vz, mass
 
-// ThrustForce's law (thrust along v while moving forward, else along the
-// launch direction) and DragForce's quadratic drag, without the pad or rail.
+// ThrustForce's law without wind (along the launch direction d while
+// u = v . d <= 0, along v from u = 15 m/s, turned from d toward v by
+// smootherstep(u / 15) between) and DragForce's quadratic drag, without the pad or rail.
 struct OdeRocket {
   const traj::ThrustCurve* curve = &motor().curve;
   double burn = motor().propellant_mass / motor().curve.total_impulse();  // kg per N s
@@ -82,15 +86,22 @@ struct OdeRocket {
     double fx = -q * vx, fy = -q * vy, fz = -q * vz;
     const double thrust = curve->at(t);
     if (thrust > 0.0) {
-      if (v > 1e-9 && vx * d.x() + vy * d.y() + vz * d.z() > 0.0) {
-        fx += thrust * vx / v;
-        fy += thrust * vy / v;
-        fz += thrust * vz / v;
-      } else {
-        fx += thrust * d.x();
-        fy += thrust * d.y();
-        fz += thrust * d.z();
+      const double u = vx * d.x() + vy * d.y() + vz * d.z();
+      double ax = d.x(), ay = d.y(), az = d.z();
+      if (u > 0.0) {
+        const double s = std::min(1.0, u / 15.0);
+        const double w = s * s * s * (10.0 + s * (6.0 * s - 15.0));
+        ax += w * (vx / v - ax);
+        ay += w * (vy / v - ay);
+        az += w * (vz / v - az);
+        const double n = std::sqrt(ax * ax + ay * ay + az * az);
+        ax /= n;
+        ay /= n;
+        az /= n;
       }
+      fx += thrust * ax;
+      fy += thrust * ay;
+      fz += thrust * az;
     }
     dx[0] = vx;
     dx[1] = vy;

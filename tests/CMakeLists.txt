@@ -29,9 +29,11 @@ function(traj_test name)
   # With the standard headers precompiled, GCC 12 at -O3 no longer treats what it
   # inlines from libstdc++'s char_traits as system-header code and reports its
   # known false -Warray-bounds / -Wstringop-overflow there (in 3 of the test
-  # files). The tests only: the product's own files keep both warnings.
+  # files), and -Wmaybe-uninitialized in std::variant's move assignment (an
+  # optional<DragDef> assigned in a test). The tests only: the product's own
+  # files keep all three warnings.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    target_compile_options(${name} PRIVATE -Wno-array-bounds -Wno-stringop-overflow)
+    target_compile_options(${name} PRIVATE -Wno-array-bounds -Wno-stringop-overflow -Wno-maybe-uninitialized)
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${arg_TIMEOUT})
 endfunction()

@@ -100,6 +100,7 @@ struct Summary {
   double max_acceleration = 0.0;         // m/s^2 (numeric solver)
   long steps = 0;                        // accepted integrator steps (0 for analytic)
   long rhs_evals = 0;                    // right-hand side evaluations (0 for analytic)
+  long rejected_steps = 0;               // attempts the error estimate rejected (adaptive methods)
   std::optional<double> terminal_velocity;  // m/s, when there is drag (and its C_D does not follow the spin)
   std::optional<double> launch_spin_factor; // S = r |omega0| / |v0 - wind| at launch (spin on)
   std::optional<std::string_view> cd_model; // the spin model whose C_D fit replaces drag.cd ("nathan", "ferguson"), when one does

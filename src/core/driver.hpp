@@ -64,11 +64,21 @@ inline double step_limit(const Rhs& f, const SolverDef& sd, double t) {
   return lim;
 }
 
+// A table row predicted closer to the step's start than this fraction of the
+// step is straddled rather than ended on (a step ending on a row lands near
+// it, not on it: the next one would otherwise be a sliver, or below the
+// resolution of t). Larger fractions straddle more rows near the start, which
+// costs accuracy: on the G7 bullet at dop853 1e-11 (bench/, range error
+// against a 1e-14 reference) 0.1 gave 364 nm in 1184 evaluations, 0.02 43 nm
+// in 1220, this 0.34 nm in 1352; straddling every row, 116 nm in 3032.
+inline constexpr double kRowMinFraction = 1e-6;
+
 }  // namespace driver_detail
 
 struct DriveCounts {
   long steps = 0;      // accepted steps
   long rhs_evals = 0;  // evaluations of the system
+  long rejected = 0;   // attempts the error estimate rejected
 };
 
 // The state of one run of the loop and everything it does around a
@@ -104,6 +114,20 @@ class DriveLoop {
     hs_ = clipped_ ? lim_ - t_ : h_;
     // A step ending on a breakpoint sees the left limit there (the burn up to burnout).
     on_breakpoint_ = clipped_ && lim_ < sd_.max_time;
+    // A table row (C_D against Mach or Re) the step would straddle, predicted
+    // on the straight line x + hs f: the step ends there instead (the
+    // right-hand side is continuous across it, so the derivative carries over).
+    row_clipped_ = false;
+    if constexpr (Stepper::kAdaptive) {
+      if (f_.sys.has_rows()) {
+        const double s = f_.sys.row_fraction(x_, x_ + hs_ * k1_);
+        if (s < 1.0 && s > driver_detail::kRowMinFraction) {
+          hs_ *= s;
+          row_clipped_ = true;
+          clipped_ = on_breakpoint_ = false;
+        }
+      }
+    }
     return true;
   }
 
@@ -134,6 +158,7 @@ class DriveLoop {
     }
     if constexpr (Stepper::kAdaptive) {
       if (en > 1.0) {  // rejected: retry smaller
+        ++rejected_;
         h_ = pi_.next(hs, en, false);
         if (!(h_ >= sd_.min_step)) stop(Status::step_underflow);
         return;
@@ -161,7 +186,7 @@ class DriveLoop {
     const bool cut = !done_ && observer_.cut(t1, x_);
     if constexpr (Stepper::kAdaptive) {
       const double h_next = pi_.next(hs, en, true);
-      h_ = clipped_ ? std::max(h_, h_next) : h_next;
+      h_ = clipped_ || row_clipped_ ? std::max(h_, h_next) : h_next;
     }
     t_ = t1;
     if (on_breakpoint_ || cut) {
@@ -175,7 +200,7 @@ class DriveLoop {
   // The run is over (prepare() returned false): tells the observer why, when it has not ended the run itself.
   DriveCounts finish() {
     if (!done_) observer_.finish(why_, t_, x_);
-    return {steps_, evals_};
+    return {steps_, evals_, rejected_};
   }
 
  private:
@@ -198,8 +223,8 @@ class DriveLoop {
   DenseSegment seg_;
   double t_ = 0.0, h_ = 0.0, hs_ = 0.0, lim_ = 0.0;
   StateVec x_, k1_;
-  long evals_ = 1, steps_ = 0;
-  bool clipped_ = false, on_breakpoint_ = false, done_ = false, stopped_ = false;
+  long evals_ = 1, steps_ = 0, rejected_ = 0;
+  bool clipped_ = false, row_clipped_ = false, on_breakpoint_ = false, done_ = false, stopped_ = false;
   Status why_ = Status::max_time;
 };
 

@@ -54,6 +54,13 @@ SystemT<T>::SystemT(const Problem& p)
   }
   if (p.has_coriolis()) forces_.emplace_back(CoriolisForce(*p.earth));
   std::sort(breakpoints_.begin(), breakpoints_.end());
+  for (const ForceModel& f : forces_) {
+    std::visit(
+        [&](const auto& m) {
+          if constexpr (requires { m.has_rows(); }) has_rows_ = has_rows_ || m.has_rows();
+        },
+        f);
+  }
   const auto* cl = p.spin ? std::get_if<ConstantCl>(&p.spin->model) : nullptr;
   if (plain_drag(p)) {
     const double rho = p.atmosphere.constant.density;
@@ -99,6 +106,32 @@ const RecoveryForce* SystemT<T>::recovery() const
 }
 
 template <class T>
+double SystemT<T>::row_fraction(const StateVec& a, const StateVec& b) const
+  requires(!kIsLanes<T>)
+{
+  const auto inputs = [&](const StateVec& x) {
+    ForceInputs in{};
+    in.r = x.segment<3>(0);
+    in.v = x.segment<3>(3);
+    in.mass = x[kMass];
+    in.v_rel = in.v - wind_at(in.r);
+    in.speed_rel = in.v_rel.norm();
+    in.air = air_at(in.r[1]);
+    return in;
+  };
+  const ForceInputs ia = inputs(a), ib = inputs(b);
+  double s = 1.0;
+  for (const ForceModel& f : forces_) {
+    std::visit(
+        [&](const auto& m) {
+          if constexpr (requires { m.row_fraction(ia, ib); }) s = std::min(s, m.row_fraction(ia, ib));
+        },
+        f);
+  }
+  return s;
+}
+
+template <class T>
 double SystemT<T>::mach(const StateVec& x) const
   requires(!kIsLanes<T>)
 {
@@ -115,5 +148,6 @@ template SystemT<double>::SystemT(const Problem&);
 template bool SystemT<double>::plain_drag(const Problem&);
 template const RecoveryForce* SystemT<double>::recovery() const;
 template double SystemT<double>::mach(const StateVec&) const;
+template double SystemT<double>::row_fraction(const StateVec&, const StateVec&) const;
 
 }  // namespace traj

@@ -182,6 +182,14 @@ class SystemT {
   // Mach number of the air-relative velocity at state x: |v - wind(r)| / c(y).
   double mach(const StateVec& x) const
     requires(!kIsLanes<T>);
+  // Whether a model interpolates a table (C_D against Mach or Re), whose rows
+  // are kinks of the right-hand side that no step should straddle.
+  bool has_rows() const { return has_rows_; }
+  // The fraction s in (0, 1] of the straight way from state a to state b at
+  // which the first table row is crossed (1: none): the driver ends a step
+  // there rather than straddle the row (driver.hpp).
+  double row_fraction(const StateVec& a, const StateVec& b) const
+    requires(!kIsLanes<T>);
   // dx/dt just before t (differs from operator() only at a breakpoint).
   StateVec left_limit(double t, const StateVec& x, const FlightMode& mode) const
     requires(!kIsLanes<T>)
@@ -339,6 +347,7 @@ class SystemT {
   PerTrajectory<T, std::optional<LaunchGuide>> guide_;
   std::vector<double> breakpoints_;  // one trajectory's (the ensemble's lanes each use their own System's)
   double ejection_ = kNever;
+  bool has_rows_ = false;
   FlightMode launch_mode_;  // one trajectory's (launch_mode())
   using Fast = FastPath;
   Fast fast_ = Fast::none;

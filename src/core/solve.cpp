@@ -125,6 +125,7 @@ Summary integrate(const Problem& p, double interval, const SampleSink& sink, con
 void complete_numeric(const Problem& p, const DriveCounts& n, Summary& s) {
   s.steps = n.steps;
   s.rhs_evals = n.rhs_evals;
+  s.rejected_steps = n.rejected;
   s.terminal_velocity = terminal_for(p);
   if (p.spin) {
     s.launch_spin_factor = launch_spin_factor(p);

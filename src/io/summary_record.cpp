@@ -154,6 +154,7 @@ constexpr SummaryField kSummary[] = {
      }},
     {.name = "steps", .get = [](const SummaryRecord& r) { return integer(r.sum.steps); }},
     {.name = "rhs_evals", .get = [](const SummaryRecord& r) { return integer(r.sum.rhs_evals); }},
+    {.name = "rejected_steps", .get = [](const SummaryRecord& r) { return integer(r.sum.rejected_steps); }},
     {.name = "terminal_velocity",
      .dim = Dim::speed,
      .get = [](const SummaryRecord& r) { return or_omitted(r.sum.terminal_velocity); }},

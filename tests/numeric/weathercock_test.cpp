@@ -14,7 +14,9 @@ namespace traj {
 namespace {
 
 constexpr double kUnchangedRel = 1e-9;  // relative: the no-wind flight is the gravity turn it was
-constexpr double kApogeeWindRel = 0.07;  // relative: a railless rocket's apogee in a 2 m/s wind (measured 6.0 %)
+// A railless rocket's apogee in a 2 m/s crosswind, relative to the calm one:
+// it turns into the wind as it gathers speed (measured 0.894: 506.8 m against 566.9 m).
+constexpr double kApogeeWindLow = 0.85, kApogeeWindHigh = 0.95;
 
 const std::string kMotors = std::string(TRAJ_SHARED_DIR) + "/motors";
 
@@ -66,7 +68,9 @@ TEST(WeathercockTest, ARaillessRocketInAWindLiftsOff) {
   const Summary windy = fly(body + R"("wind":{"speed":"2 m/s","from":0},)" + rocket);
   ASSERT_TRUE(calm.apex && windy.apex);
   EXPECT_NEAR(calm.apex->x[1], 566.9, 0.1);
-  EXPECT_NEAR(windy.apex->x[1], calm.apex->x[1], kApogeeWindRel * calm.apex->x[1]);
+  EXPECT_GT(windy.apex->x[1], kApogeeWindLow * calm.apex->x[1]);
+  EXPECT_LT(windy.apex->x[1], kApogeeWindHigh * calm.apex->x[1]);
+  EXPECT_GT(windy.apex->x[0], 100.0) << "the apogee lies upwind (the wind blows from +x)";
   EXPECT_GT(windy.time_of_flight, 20.0);
 }
 

@@ -44,12 +44,19 @@ struct TableCd {
   std::vector<double> cd;      // > 0
   std::string source;          // file name, for messages
   std::vector<double> slope;   // dCd/dx at each row, from prepare()
+  std::vector<double> kinks;   // the rows where the interpolant is not twice differentiable, from prepare()
 
-  void prepare();  // computes `slope`; call once after filling x and cd
+  void prepare();  // computes `slope` and `kinks`; call once after filling x and cd
   // Cd at Reynolds number re or Mach number mach, whichever the table is of.
   double at(double re, double mach) const;
   // Cd at abscissa value x (log10 Re or Mach).
   double at_x(double x) const;
+  // The abscissa (log10 Re or Mach) at Reynolds number re and Mach number mach.
+  double abscissa(double re, double mach) const;
+  // The fraction s in (0, 1) of the way from abscissa a to b at which the
+  // first kink strictly after a (toward b) lies; 1 when none lies between.
+  // The driver ends steps near them (a step across one fails the error estimate).
+  double row_fraction(double a, double b) const;
 };
 
 using CdModel = std::variant<ConstantCd, SmoothSphereCd, TableCd>;

@@ -37,10 +37,49 @@ void TableCd::prepare() {
     if (slope[e] * sec <= 0.0) slope[e] = 0.0;
     else if (std::fabs(slope[e]) > 3.0 * std::fabs(sec)) slope[e] = 3.0 * sec;
   }
+  // The kinks: the rows where the second derivative (or, at the ends, past
+  // which C_D is held, the first) differs on the two sides. A flat stretch
+  // has none inside it.
+  kinks.clear();
+  const auto second = [&](std::size_t i, bool at_start) {  // d2Cd/dx2 of interval i at its start or end
+    const double h = x[i + 1] - x[i], dy = cd[i + 1] - cd[i];
+    return at_start ? (6.0 * dy - 4.0 * h * slope[i] - 2.0 * h * slope[i + 1]) / (h * h)
+                    : (-6.0 * dy + 2.0 * h * slope[i] + 4.0 * h * slope[i + 1]) / (h * h);
+  };
+  constexpr double kSameRel = 1e-9;  // second derivatives equal to this, relative: no kink
+  const auto differ = [](double a, double b) { return std::fabs(a - b) > kSameRel * std::max(std::fabs(a), std::fabs(b)); };
+  for (std::size_t i = 0; i < n; ++i) {
+    bool kink;
+    if (i == 0) {
+      kink = slope[0] != 0.0 || differ(second(0, true), 0.0);
+    } else if (i + 1 == n) {
+      kink = slope[n - 1] != 0.0 || differ(second(n - 2, false), 0.0);
+    } else {
+      kink = differ(second(i - 1, false), second(i, true));
+    }
+    if (kink) kinks.push_back(x[i]);
+  }
 }
 
-double TableCd::at(double re, double mach) const {
-  return at_x(variable == CdVariable::mach ? mach : std::log10(std::max(re, 1e-300)));
+double TableCd::abscissa(double re, double mach) const {
+  return variable == CdVariable::mach ? mach : std::log10(std::max(re, 1e-300));
+}
+
+double TableCd::at(double re, double mach) const { return at_x(abscissa(re, mach)); }
+
+double TableCd::row_fraction(double a, double b) const {
+  if (!(a != b) || !std::isfinite(a) || !std::isfinite(b)) return 1.0;
+  double row;
+  if (b > a) {  // the first kink > a
+    const auto it = std::upper_bound(kinks.begin(), kinks.end(), a);
+    if (it == kinks.end() || !(*it < b)) return 1.0;
+    row = *it;
+  } else {  // the last kink < a
+    const auto it = std::lower_bound(kinks.begin(), kinks.end(), a);
+    if (it == kinks.begin() || !(*(it - 1) > b)) return 1.0;
+    row = *(it - 1);
+  }
+  return (row - a) / (b - a);
 }
 
 double TableCd::at_x(double v) const {

@@ -53,6 +53,26 @@ class DragForceT {
 
   using Lane = DragForceT<Lanes>;  // in SIMD lanes: this formula over Lanes
 
+  // Whether C_D is a table, and the fraction of the way from inputs a to b at
+  // which its row is crossed, linearly in its abscissa (TableCd::row_fraction); 1 without one.
+  bool has_rows() const
+    requires(!kIsLanes<T>)
+  {
+    const auto* t = kind_ == Kind::cd_of_flow ? std::get_if<TableCd>(&cd_.value) : nullptr;
+    return t && !t->kinks.empty();
+  }
+  double row_fraction(const ForceInputs& a, const ForceInputs& b) const
+    requires(!kIsLanes<T>)
+  {
+    if (!has_rows()) return 1.0;
+    const TableCd* table = std::get_if<TableCd>(&cd_.value);
+    const auto q = [&](const ForceInputs& in) {
+      return table->abscissa(reynolds(in.speed_rel, diameter_, in.air.kinematic_viscosity()),
+                             in.speed_rel / in.air.speed_of_sound);
+    };
+    return table->row_fraction(q(a), q(b));
+  }
+
   void apply(const ForceInputsT<T>& in, ForceSumT<T>& sum, Diagnostics* diag) const {
     // Quadratic drag -1/2 rho |v| v A Cd: magnitude 1/2 rho v^2 A Cd against the relative velocity.
     switch (kind_) {

@@ -21,6 +21,11 @@ class RecoveryForce {
   RecoveryForce(std::vector<RecoveryDevice> devices, std::optional<DragForce> body);
   void apply(const ForceInputs& in, ForceSum& sum, Diagnostics* diag) const;
   using Lane = ByLane<RecoveryForce>;  // in SIMD lanes: lane by lane
+  // The body's own drag's (DragForce::row_fraction); 1 without it.
+  bool has_rows() const { return body_ && body_->has_rows(); }
+  double row_fraction(const ForceInputs& a, const ForceInputs& b) const {
+    return body_ ? body_->row_fraction(a, b) : 1.0;
+  }
 
   const std::vector<RecoveryDevice>& devices() const { return devices_; }
 

@@ -41,6 +41,14 @@ class StandardDragForceT {
 
   using Lane = StandardDragForceT<Lanes>;  // in SIMD lanes: this formula over Lanes
 
+  // The function's Mach rows, and the fraction of the way from inputs a to b at which one is crossed.
+  bool has_rows() const { return !cd_std_.value.kinks.empty(); }
+  double row_fraction(const ForceInputs& a, const ForceInputs& b) const
+    requires(!kIsLanes<T>)
+  {
+    return cd_std_.value.row_fraction(a.speed_rel / a.air.speed_of_sound, b.speed_rel / b.air.speed_of_sound);
+  }
+
   void apply(const ForceInputsT<T>& in, ForceSumT<T>& sum, Diagnostics* diag) const {
     const T mach = in.speed_rel / in.air.speed_of_sound;
     const T cd = lanewise<T>([&](int l) { return cd_std_.at(l).at_x(lane_of(mach, l)); });

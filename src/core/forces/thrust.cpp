@@ -15,7 +15,9 @@ namespace {
 // m/s, the air-relative speed along the launch direction from which a
 // stable rocket points into the relative wind (docs/physics.md "Rocket
 // attitude"); below it its attitude turns from the launch direction toward
-// the relative wind as (that speed / this)^2.
+// the relative wind by smootherstep(that speed / this), 6s^5 - 15s^4 + 10s^3:
+// twice continuously differentiable at both ends, so the integrator meets no
+// kink there.
 constexpr double kWeathercockSpeed = 15.0;
 constexpr double kLiftoffTol = 1e-13;  // s, liftoff time tolerance
 constexpr int kLiftoffScan = 16;       // sign checks per curve segment when looking for liftoff
@@ -158,7 +160,7 @@ Vec3 ThrustForce::attitude(const ForceInputs& in) const {
   const Vec3 wind_dir = in.v_rel / in.speed_rel;
   const double s = along / kWeathercockSpeed;
   if (s >= 1.0) return wind_dir;
-  const Vec3 a = direction_ + (s * s) * (wind_dir - direction_);
+  const Vec3 a = direction_ + (s * s * s * (10.0 + s * (6.0 * s - 15.0))) * (wind_dir - direction_);
   return a / a.norm();
 }
 

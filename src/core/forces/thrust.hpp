@@ -34,7 +34,7 @@ class ThrustForce {
   // The unit vector the rocket points along (docs/physics.md "Rocket
   // attitude"): the launch direction d on the pad and the rail; off it, a
   // stable rocket weathercocks into the air-relative velocity v_rel, fully
-  // from kWeathercockSpeed (thrust.cpp) and turning from d toward it below;
+  // from kWeathercockSpeed (thrust.cpp) and turning smoothly from d toward it below;
   // d again while v_rel . d <= 0 (still, or falling back).
   Vec3 attitude(const ForceInputs& in) const;
 
