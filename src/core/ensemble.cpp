@@ -58,8 +58,11 @@ TRAJ_LANE_TARGETS [[gnu::flatten, gnu::noinline]] void attempt_general(LaneStepp
 }
 
 // lim: each lane's step limit when its step ends on a breakpoint (the
-// left limit there, as drive()'s left_at), +inf otherwise.
-TRAJ_LANE_TARGETS [[gnu::noinline]] void attempt_lanes(LaneStepper& st, const LaneSystem& sys,
+// left limit there, as drive()'s left_at), +inf otherwise. Flattened, so the
+// fast path's stepper is compiled inside each clone: left out of line, one
+// baseline copy of it was called from the AVX-512 clone with its Lanes
+// arguments in another ABI (-Wpsabi), and crashed.
+TRAJ_LANE_TARGETS [[gnu::flatten, gnu::noinline]] void attempt_lanes(LaneStepper& st, const LaneSystem& sys,
                                                                        const Lanes& t, const LaneState& x,
                                                                        const LaneState& k1, const Lanes& h,
                                                                        const Lanes& lim, LaneState& x1,
