@@ -8,6 +8,7 @@
 #include <cmath>
 #include <memory>
 #include <functional>
+#include <map>
 #include <optional>
 #include <queue>
 
@@ -88,6 +89,7 @@ struct MergeSource {
   std::string file;
   io::DocumentReader reader;
   io::SampleRecord head;  // the current record
+  std::optional<io::RunIdentity> id;  // its run's identity (none: written before records carried it)
   std::string where;      // its file:line
   bool any = false;
 
@@ -97,7 +99,7 @@ struct MergeSource {
     if (!reader.next(d)) return false;
     where = d.line > 0 ? fmt::format("{}:{}", file, d.line) : file;
     const std::uint64_t last = head.sample;
-    head = io::parse_sample_json(d.text, where);
+    head = io::parse_sample_json(d.text, where, id);
     if (any && head.sample == last) {
       throw io::InputError(fmt::format("{}: sample {} appears twice", where, head.sample));
     }
@@ -111,16 +113,102 @@ struct MergeSource {
   }
 };
 
+// The shards of one run: every record's identity against the first's, each shard in one file,
+// every sample of the run once (so no shard is missing).
+class ShardCheck {
+ public:
+  // A record of source `i` (its identity `id`, at `where`).
+  void record(const std::optional<io::RunIdentity>& id, std::uint64_t sample, std::size_t i,
+              const std::string& where, const std::vector<std::unique_ptr<MergeSource>>& sources) {
+    if (!first_) {
+      first_ = id;
+      first_where_ = where;
+      identified_ = id.has_value();
+    }
+    if (id.has_value() != identified_) {
+      throw io::InputError(fmt::format("--merge: {}: {} the run's identity, unlike {} (a file from an older traj "
+                                       "among newer ones)",
+                                       where, id ? "carries" : "does not carry", first_where_));
+    }
+    if (!id) return;
+    const io::RunIdentity& a = *first_;
+    const io::RunIdentity& b = *id;
+    const auto differs = [&](const char* what, const std::string& got, const std::string& want) {
+      throw io::InputError(fmt::format("--merge: {}: not a shard of the same run as {}: {} {}, not {}", where,
+                                       first_where_, what, got, want));
+    };
+    if (b.digest != a.digest) differs("scenario digest", b.digest, a.digest);
+    if (b.seed != a.seed) differs("seed", std::to_string(b.seed), std::to_string(a.seed));
+    if (b.vary != a.vary) differs("vary", quoted(b.vary), quoted(a.vary));
+    if (b.samples != a.samples) differs("run_samples", std::to_string(b.samples), std::to_string(a.samples));
+    if (b.shard_m != a.shard_m) {
+      differs("shards", fmt::format("of {} (shard {}/{})", b.shard_m, b.shard_k, b.shard_m),
+              fmt::format("{}", a.shard_m));
+    }
+    const Shard sh{b.shard_k, b.shard_m};
+    if (sample < sh.begin(b.samples) || sample >= sh.end(b.samples)) {
+      throw io::InputError(fmt::format("--merge: {}: sample {} is not in shard {} (samples {} to {})", where, sample,
+                                       sh.text(), sh.begin(b.samples), sh.end(b.samples) - 1));
+    }
+    const auto [it, fresh] = owner_.emplace(b.shard_k, i);
+    if (!fresh && it->second != i) {
+      throw io::InputError(fmt::format("--merge: {}: shard {} is given twice (also in {})", where, sh.text(),
+                                       sources[it->second]->file));
+    }
+  }
+
+  // The next sample in order is `sample` (or the end, at nullopt): none of the run's is skipped.
+  void next_sample(std::optional<std::uint64_t> sample) {
+    if (!identified_) return;
+    const std::uint64_t n = first_->samples, m = first_->shard_m;
+    const std::uint64_t upto = sample.value_or(n);
+    if (upto <= expected_) {
+      if (sample) expected_ = *sample + 1;
+      return;
+    }
+    // The shard holding the first missing sample.
+    std::uint64_t lo = 0, hi = m - 1;
+    while (lo < hi) {
+      const std::uint64_t mid = lo + (hi - lo + 1) / 2;
+      if (Shard{mid, m}.begin(n) <= expected_) lo = mid; else hi = mid - 1;
+    }
+    const Shard sh{lo, m};
+    if (sh.begin(n) == expected_ && sh.end(n) <= upto) {
+      throw io::InputError(fmt::format("--merge: shard {} (samples {} to {} of {}) is missing: none of the files "
+                                       "holds it",
+                                       sh.text(), sh.begin(n), sh.end(n) - 1, n));
+    }
+    throw io::InputError(fmt::format("--merge: samples {} to {} of shard {} are missing", expected_,
+                                     std::min(upto, sh.end(n)) - 1, sh.text()));
+  }
+
+  const std::optional<io::RunIdentity>& identity() const { return first_; }
+
+ private:
+  static std::string quoted(const std::string& s) { return fmt::format("\"{}\"", io::one_line(s)); }
+  std::optional<io::RunIdentity> first_;
+  std::string first_where_;
+  bool identified_ = false;
+  std::map<std::uint64_t, std::size_t> owner_;  // shard K -> the source holding it
+  std::uint64_t expected_ = 0;  // the next sample of the run
+};
+
 // --merge: the files' records merged by sample index (each file is in
 // sample order), so the statistics see the samples in the single run's
 // order, in constant memory but for the values kept for the percentiles.
 int merge(const McOptions& o) {
   std::vector<std::unique_ptr<MergeSource>> sources;
   for (const std::string& f : o.merge) sources.push_back(std::make_unique<MergeSource>(f));
+  ShardCheck shards;
   using Entry = std::pair<std::uint64_t, std::size_t>;  // (sample, source)
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heads;
-  for (std::size_t i = 0; i < sources.size(); ++i)
-    if (sources[i]->next()) heads.emplace(sources[i]->head.sample, i);
+  const auto take = [&](std::size_t i) {
+    MergeSource& src = *sources[i];
+    if (!src.next()) return;
+    shards.record(src.id, src.head.sample, i, src.where, sources);
+    heads.emplace(src.head.sample, i);
+  };
+  for (std::size_t i = 0; i < sources.size(); ++i) take(i);
   io::SampleStatistics stats;
   Warnings warnings("samples");  // the error records, as the single run reports them
   std::optional<io::UnitSystem> units;
@@ -135,6 +223,7 @@ int merge(const McOptions& o) {
           fmt::format("--merge: {}: sample {} appears twice (overlapping shards?)", src.where, r.sample));
     }
     previous = r.sample;
+    shards.next_sample(r.sample);
     if (!units) units = r.units;
     if (r.units != *units) {
       throw io::InputError(fmt::format("{}: units \"{}\" differ from \"{}\"", src.where, io::to_string(r.units),
@@ -147,11 +236,18 @@ int merge(const McOptions& o) {
     }
     stats.add(r);
     if (!r.status) warnings.failed(fmt::format("{}: {}", src.where, r.error));
-    if (src.next()) heads.emplace(src.head.sample, i);
+    take(i);
+  }
+  shards.next_sample(std::nullopt);
+  if (!shards.identity() && stats.samples() > 0) {
+    fmt::print(stderr, "traj: warning: --merge: the records carry no run identity (written by an older traj), so "
+                       "the files were not checked to be the shards of one run\n");
   }
   std::string out;
   io::SampleStatistics::Head head;
+  head.id = shards.identity();
   head.merged = o.merge.size();
+  head.shard = false;
   head.units = units.value_or(io::UnitSystem::si);
   stats.append_json(out, head);
   write_output(o.output, out);
@@ -206,6 +302,14 @@ int run(const McOptions& o) {
                        "scenario\n", o.samples);
   }
   const io::Scenario& base = varier.base();
+  io::RunIdentity id;
+  id.name = base.name;
+  id.digest = varier.digest();
+  id.seed = o.seed;
+  for (const Uncertain& u : params) io::append_vary_identity(id.vary, u.path, u.normal, u.a, u.b);
+  id.samples = o.samples;
+  id.shard_k = shard.k;
+  id.shard_m = shard.m;
   const bool json_samples = o.samples_format == "json";
   // Both outputs open before any sample is drawn: an unwritable -o fails
   // (exit 3) before the samples file is written.
@@ -269,9 +373,9 @@ int run(const McOptions& o) {
     if (samples_out) {
       for (const io::SampleRecord& r : out.recs) {
         if (json_samples) {
-          io::append_sample_json(out.text, r, paths);
+          io::append_sample_json(out.text, r, paths, id);
         } else {
-          io::append_sample_csv(out.text, r, paths);
+          io::append_sample_csv(out.text, r, paths, id);
         }
       }
     }
@@ -291,10 +395,8 @@ int run(const McOptions& o) {
 
   std::string out;
   io::SampleStatistics::Head head;
-  head.name = base.name;
+  head.id = id;
   head.units = base.units;
-  head.seed = o.seed;
-  head.shard = shard.text();
   stats.append_json(out, head);
   stats_out.write(out);
   if (samples_out) samples_out->commit();
@@ -321,7 +423,7 @@ Action setup_montecarlo(Command& app) {
   add_output_option(*sub, opt->samples_out, "Write one record per sample (default: none)", "--samples-out");
   sub->add_option("--samples-format", opt->samples_format, "json (JSON Lines, mergeable; default) or csv")
       ->check(one_of({"json", "csv"}));
-  sub->add_option("--merge", opt->merge, "Statistics of per-sample JSON Lines files (shards) instead of a run")
+  sub->add_option("--merge", opt->merge, "Statistics of per-sample JSON Lines files (the shards of one run, checked) instead of a run")
       ->type_name("FILES");
   add_output_option(*sub, opt->output, "Write the statistics");
   add_jobs_option(*sub, opt->jobs);

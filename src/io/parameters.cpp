@@ -1,6 +1,7 @@
 #include "traj/io/parameters.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <optional>
 
 #include <fmt/format.h>
@@ -94,6 +95,15 @@ Varier::~Varier() = default;
 Varier::Varier(Varier&&) noexcept = default;
 
 const Scenario& Varier::base() const { return impl_->base; }
+
+std::string Varier::digest() const {
+  std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a offset basis and prime (64-bit)
+  for (const char c : impl_->doc.dump()) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ULL;
+  }
+  return fmt::format("{:016x}", h);
+}
 const std::vector<std::string>& Varier::paths() const { return impl_->paths; }
 bool Varier::direct(std::size_t i) const { return impl_->setters.at(i).has_value(); }
 

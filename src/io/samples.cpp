@@ -29,7 +29,13 @@ using detail::Omitted;
 struct SampleView {
   const SampleRecord& r;
   const std::vector<std::string>& paths;
+  const RunIdentity* id = nullptr;  // null only for the CSV header
+  std::string shard = {};           // "K/M"
 };
+
+SampleView view_of(const SampleRecord& r, const std::vector<std::string>& paths, const RunIdentity& id) {
+  return SampleView{r, paths, &id, fmt::format("{}/{}", id.shard_k, id.shard_m)};
+}
 
 // A figure of the run: left out of an error record.
 template <double SampleRecord::*M>
@@ -42,6 +48,13 @@ FieldValue figure(const SampleView& v) {
 constexpr Field<SampleView> kSample[] = {
     {.name = "sample", .get = [](const SampleView& v) -> FieldValue { return v.r.sample; }},
     {.name = "units", .get = [](const SampleView& v) -> FieldValue { return to_string(v.r.units); }},
+    // The run's identity (RunIdentity), the same in every record of a run.
+    {.name = "name", .get = [](const SampleView& v) -> FieldValue { return std::string_view(v.id->name); }},
+    {.name = "digest", .get = [](const SampleView& v) -> FieldValue { return std::string_view(v.id->digest); }},
+    {.name = "seed", .get = [](const SampleView& v) -> FieldValue { return v.id->seed; }},
+    {.name = "vary", .get = [](const SampleView& v) -> FieldValue { return std::string_view(v.id->vary); }},
+    {.name = "run_samples", .get = [](const SampleView& v) -> FieldValue { return v.id->samples; }},
+    {.name = "shard", .get = [](const SampleView& v) -> FieldValue { return std::string_view(v.shard); }},
     // The drawn values, one field per --vary-normal/--vary-uniform path.
     {.name = "",
      .count = [](const SampleView& v) { return v.paths.size(); },
@@ -98,10 +111,21 @@ void set_sample_result(SampleRecord& r, const Scenario& s, const Summary& sum) {
   }
 }
 
-void append_sample_json(std::string& out, const SampleRecord& r, const std::vector<std::string>& paths) {
+void append_sample_json(std::string& out, const SampleRecord& r, const std::vector<std::string>& paths,
+                        const RunIdentity& id) {
   JsonWriter j(out, true);  // exact whatever --precision says: --merge reads these back
-  detail::write_json_object<SampleView>(j, kSample, SampleView{r, paths}, r.units);
+  detail::write_json_object<SampleView>(j, kSample, view_of(r, paths, id), r.units);
   out += '\n';
+}
+
+void append_vary_identity(std::string& out, const std::string& path, bool normal, double a, double b) {
+  if (!out.empty()) out += ';';
+  out += path;
+  out += normal ? "~normal(" : "~uniform(";
+  append_number(out, a, "", 0);
+  out += ' ';
+  append_number(out, b, "", 0);
+  out += ')';
 }
 
 std::string sample_csv_header(const std::vector<std::string>& paths) {
@@ -112,11 +136,58 @@ std::string sample_csv_header(const std::vector<std::string>& paths) {
   return h + '\n';
 }
 
-void append_sample_csv(std::string& out, const SampleRecord& r, const std::vector<std::string>& paths) {
-  detail::append_csv_row<SampleView>(out, kSample, SampleView{r, paths}, r.units, 0);
+void append_sample_csv(std::string& out, const SampleRecord& r, const std::vector<std::string>& paths,
+                       const RunIdentity& id) {
+  detail::append_csv_row<SampleView>(out, kSample, view_of(r, paths, id), r.units, 0);
 }
 
-SampleRecord parse_sample_json(std::string_view line, const std::string& where) {
+namespace {
+
+// "K/M" with 0 <= K < M, as a record's shard field; false for anything else.
+bool read_shard(const std::string& text, RunIdentity& id) {
+  const std::size_t slash = text.find('/');
+  if (slash == std::string::npos || slash == 0 || slash + 1 == text.size()) return false;
+  for (std::size_t i = 0; i < text.size(); ++i)
+    if (i != slash && (text[i] < '0' || text[i] > '9')) return false;
+  if (slash > 19 || text.size() - slash - 1 > 19) return false;  // within uint64
+  id.shard_k = std::stoull(text.substr(0, slash));
+  id.shard_m = std::stoull(text.substr(slash + 1));
+  return id.shard_k < id.shard_m;
+}
+
+// The record's identity; nullopt for a record written before records carried it (no digest).
+std::optional<RunIdentity> read_identity(const json& j, const std::string& where) {
+  if (!j.contains("digest")) return std::nullopt;
+  RunIdentity id;
+  auto text = [&](const char* key) {
+    auto it = j.find(key);
+    if (it == j.end() || !it->is_string()) {
+      throw InputError(fmt::format("{}: {}: expected a string (the run's identity)", where, key));
+    }
+    return it->get<std::string>();
+  };
+  auto count = [&](const char* key) {
+    auto it = j.find(key);
+    if (it == j.end() || !it->is_number_unsigned()) {
+      throw InputError(fmt::format("{}: {}: expected a non-negative integer (the run's identity)", where, key));
+    }
+    return it->get<std::uint64_t>();
+  };
+  id.name = text("name");
+  id.digest = text("digest");
+  id.seed = count("seed");
+  id.vary = text("vary");
+  id.samples = count("run_samples");
+  const std::string shard = text("shard");
+  if (!read_shard(shard, id)) {
+    throw InputError(fmt::format("{}: shard: expected K/M with K < M, got \"{}\"", where, one_line(shard)));
+  }
+  return id;
+}
+
+}  // namespace
+
+SampleRecord parse_sample_json(std::string_view line, const std::string& where, std::optional<RunIdentity>& id) {
   const json j = detail::parse_document(line, where);
   if (!j.is_object()) throw InputError(fmt::format("{}: expected a sample record object", where));
   SampleRecord r;
@@ -140,6 +211,7 @@ SampleRecord parse_sample_json(std::string_view line, const std::string& where) 
     throw InputError(fmt::format("{}: units: expected \"si\" or \"english\", got \"{}\"", where, one_line(units)));
   }
   r.units = units == "si" ? UnitSystem::si : UnitSystem::english;
+  id = read_identity(j, where);
   const std::string status = st.get<std::string>();
   if (status == "error") return r;
   for (Status k : kStatuses)
@@ -165,6 +237,7 @@ namespace {
 
 struct StatisticsRecord {
   const SampleStatistics::Head& head;
+  std::string shard;  // "K/M"
   std::uint64_t samples, impacts, not_impact, failed;
   Spread range, lateral, apex, tof, speed;
   long dispersion_count;
@@ -205,23 +278,36 @@ constexpr Field<StatisticsRecord> kDispersion[] = {
 };
 
 FieldValue present(const StatisticsRecord&) { return true; }
-template <class T>
-FieldValue if_given(const std::optional<T>& v) {
+FieldValue if_given(const std::optional<std::uint64_t>& v) {
   if (!v) return Omitted{};
-  if constexpr (std::is_same_v<T, std::string>) {
-    return std::string_view(*v);
+  return *v;
+}
+// A field of the run's identity: left out when the records carried none.
+template <auto M>  // a member pointer of RunIdentity
+FieldValue identity(const StatisticsRecord& r) {
+  if (!r.head.id) return Omitted{};
+  const auto& v = (*r.head.id).*M;
+  if constexpr (std::is_same_v<std::remove_cvref_t<decltype(v)>, std::string>) {
+    return std::string_view(v);
   } else {
-    return *v;
+    return v;
   }
 }
 
 // Figures are already in the scenario's units (the samples'): no dimension converts them.
 constexpr Field<StatisticsRecord> kStatistics[] = {
-    {.name = "name", .get = [](const StatisticsRecord& r) { return if_given(r.head.name); }},
+    {.name = "name", .get = identity<&RunIdentity::name>},
     {.name = "merged", .get = [](const StatisticsRecord& r) { return if_given(r.head.merged); }},
     {.name = "units", .get = [](const StatisticsRecord& r) -> FieldValue { return to_string(r.head.units); }},
-    {.name = "seed", .get = [](const StatisticsRecord& r) { return if_given(r.head.seed); }},
-    {.name = "shard", .get = [](const StatisticsRecord& r) { return if_given(r.head.shard); }},
+    {.name = "seed", .get = identity<&RunIdentity::seed>},
+    {.name = "shard",
+     .get = [](const StatisticsRecord& r) -> FieldValue {
+       if (!r.head.id || !r.head.shard) return Omitted{};
+       return std::string_view(r.shard);
+     }},
+    {.name = "digest", .get = identity<&RunIdentity::digest>},
+    {.name = "vary", .get = identity<&RunIdentity::vary>},
+    {.name = "run_samples", .get = identity<&RunIdentity::samples>},
     {.name = "samples", .get = [](const StatisticsRecord& r) -> FieldValue { return r.samples; }},
     {.name = "impacts", .get = [](const StatisticsRecord& r) -> FieldValue { return r.impacts; }},
     {.name = "not_impact", .get = [](const StatisticsRecord& r) -> FieldValue { return r.not_impact; }},
@@ -265,9 +351,11 @@ void SampleStatistics::add(const SampleRecord& r) {
 }
 
 void SampleStatistics::append_json(std::string& out, const Head& head) {
-  const StatisticsRecord rec{head,           samples_,          impacts_,       other_,
-                             failed_,        range_.result(),   lateral_.result(), apex_.result(),
-                             tof_.result(),  speed_.result(),   dispersion_.count(), dispersion_.ellipse()};
+  const std::string shard = head.id ? fmt::format("{}/{}", head.id->shard_k, head.id->shard_m) : std::string();
+  const StatisticsRecord rec{head,           shard,          samples_,          impacts_,
+                             other_,         failed_,        range_.result(),   lateral_.result(),
+                             apex_.result(), tof_.result(),  speed_.result(),   dispersion_.count(),
+                             dispersion_.ellipse()};
   JsonWriter j(out);
   detail::write_json_object<StatisticsRecord>(j, kStatistics, rec, head.units);
   out += '\n';

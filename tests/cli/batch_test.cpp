@@ -299,7 +299,8 @@ TEST(MonteCarloTest, SamplesOutHasOneRecordPerSample) {
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const auto ls = lines(text);
   ASSERT_EQ(ls.size(), 201u);
-  EXPECT_EQ(ls[0].rfind("sample,units,launch.speed,wind.2,status,range,lateral,", 0), 0u);
+  EXPECT_EQ(ls[0].rfind("sample,units,name,digest,seed,vary,run_samples,shard,launch.speed,wind.2,status,range,lateral,", 0),
+            0u);
   std::filesystem::remove(path);
 }
 

@@ -170,11 +170,19 @@ TEST(FieldTableTest, SampleCsvAndJsonHoldTheSameFields) {
   bad.units = s.units;
   bad.values = {-3.0, 0.5};
   bad.error = "sample 8: launch.speed: must be > 0";
+  RunIdentity id;
+  id.name = s.name;
+  id.digest = "0123456789abcdef";
+  id.seed = 3;
+  id.vary = "launch.speed~normal(70 1.5);wind.2~uniform(-3 3)";
+  id.samples = 100;
+  id.shard_k = 1;
+  id.shard_m = 4;
   const std::string header = sample_csv_header(paths);
   for (const SampleRecord* r : {&ok, &bad}) {
     std::string json, row;
-    append_sample_json(json, *r, paths);
-    append_sample_csv(row, *r, paths);
+    append_sample_json(json, *r, paths, id);
+    append_sample_csv(row, *r, paths, id);
     expect_same_fields(ordered::parse(json), header, row, r->status ? "a solved sample" : "an invalid draw");
   }
 }

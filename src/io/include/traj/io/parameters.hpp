@@ -41,6 +41,10 @@ class Varier {
 
   const Scenario& base() const;
   const std::vector<std::string>& paths() const;
+  // The scenario's digest: 16 hex digits of FNV-1a (64-bit) over its JSON after the --set
+  // overrides, keys sorted and whitespace dropped, so the same scenario however it is written
+  // (not the files it names: a motor, a Cd table). Identifies a Monte Carlo run's shards.
+  std::string digest() const;
   // True when path i is set directly (no re-parse).
   bool direct(std::size_t i) const;
 

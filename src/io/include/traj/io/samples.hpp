@@ -16,6 +16,19 @@
 
 namespace traj::io {
 
+// Which run a sample belongs to, carried by every per-sample record and by the statistics of a
+// run or shard, so that --merge can tell the shards of one run from others: the scenario's name
+// and digest (Varier::digest), the seed, the distributions drawn from (in parameter order, the
+// order the draws depend on), the run's sample count N and the shard K/M.
+struct RunIdentity {
+  std::string name;
+  std::string digest;
+  std::uint64_t seed = 0;
+  std::string vary;  // "launch.speed~normal(70 1.5);wind.2~uniform(-3 3)", scenario units, exact numbers
+  std::uint64_t samples = 0;  // N, of the whole run
+  std::uint64_t shard_k = 0, shard_m = 1;
+};
+
 struct SampleRecord {
   std::uint64_t sample = 0;
   // How the sample's run ended; none: the draw was no valid scenario ("error" in the files).
@@ -35,16 +48,25 @@ struct SampleRecord {
 // apex, and the impact's when it reached the target plane.
 void set_sample_result(SampleRecord& r, const Scenario& s, const Summary& sum);
 
-// {"sample":i,"units":"si","launch.speed":70.3,...,"status":"impact","range":...}
-void append_sample_json(std::string& out, const SampleRecord& r, const std::vector<std::string>& paths);
-// sample,units,PATH...,status,range,lateral,...,impact_z,error: the JSON's fields, in its order.
+// {"sample":i,"units":"si","name":...,"digest":...,"seed":1,"vary":...,"run_samples":N,"shard":"K/M",
+//  "launch.speed":70.3,...,"status":"impact","range":...}
+void append_sample_json(std::string& out, const SampleRecord& r, const std::vector<std::string>& paths,
+                        const RunIdentity& id);
+// sample,units,name,digest,seed,vary,run_samples,shard,PATH...,status,range,lateral,...,impact_z,error:
+// the JSON's fields, in its order.
 std::string sample_csv_header(const std::vector<std::string>& paths);
-void append_sample_csv(std::string& out, const SampleRecord& r, const std::vector<std::string>& paths);
+void append_sample_csv(std::string& out, const SampleRecord& r, const std::vector<std::string>& paths,
+                       const RunIdentity& id);
 
 // Reads one JSON line written by append_sample_json. `where` names the file
 // and line for errors (InputError). The drawn values are not read back. A file
-// written before `drift` was renamed `lateral` is read as well (its `drift` is the lateral offset).
-SampleRecord parse_sample_json(std::string_view line, const std::string& where);
+// written before `drift` was renamed `lateral` is read as well (its `drift` is the lateral offset),
+// and one written before records carried their run's identity (`id` is then left empty).
+SampleRecord parse_sample_json(std::string_view line, const std::string& where, std::optional<RunIdentity>& id);
+
+// The run's vary text (RunIdentity::vary): "PATH~normal(MEAN SD)" or "PATH~uniform(LOW HIGH)",
+// joined by ';', each number exact (no comma, so a CSV field needs no quotes).
+void append_vary_identity(std::string& out, const std::string& path, bool normal, double a, double b);
 
 // The statistics of a run or a merge, fed the records in sample order:
 // streaming moments, exact percentiles from the values kept (at most
@@ -57,16 +79,17 @@ class SampleStatistics {
   std::uint64_t samples() const { return samples_; }
   std::uint64_t failed() const { return failed_; }
 
-  // What the statistics' line says before them: a run's name, units, seed and shard, or a
-  // merge's number of files and units.
+  // What the statistics' line says before them: the run's identity and units, and a merge's
+  // number of files.
+  // The run's identity (none: a merge of records written before they carried it); `shard` is
+  // left out of a merge's, whose `merged` counts the files.
   struct Head {
-    std::optional<std::string> name;
+    std::optional<RunIdentity> id;
     std::optional<std::uint64_t> merged;
     UnitSystem units = UnitSystem::si;
-    std::optional<std::uint64_t> seed;
-    std::optional<std::string> shard;
+    bool shard = true;
   };
-  // One JSON line: the head's fields, then samples, impacts, not_impact, failed, a spread for
+  // One JSON line: name, merged, units, seed, shard, digest, vary, run_samples, then samples, impacts, not_impact, failed, a spread for
   // range, lateral, apex, time_of_flight, impact_speed, and the dispersion ellipse.
   void append_json(std::string& out, const Head& head);
 
