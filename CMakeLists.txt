@@ -159,6 +159,9 @@ traj_warnings(traj)
 # scenarios as examples in share/doc/traj/examples/scenarios, with a data/ link
 # beside them so their "../data/..." paths resolve as in the source tree.
 include(GNUInstallDirs)
+# Where the data files a scenario names are searched last (io::find_data_file).
+set_source_files_properties(src/io/tables.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TRAJ_INSTALL_DATADIR=\"${CMAKE_INSTALL_FULL_DATADIR}/traj/data\"")
 set(TRAJ_EXAMPLES_DOCDIR "${CMAKE_INSTALL_DOCDIR}/examples")
 file(RELATIVE_PATH TRAJ_EXAMPLES_FROM_BIN "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_DOCDIR}/examples")
 set_source_files_properties(src/cli/manual.cpp PROPERTIES COMPILE_DEFINITIONS

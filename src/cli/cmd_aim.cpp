@@ -86,7 +86,7 @@ int zero(const AimCliOptions& o, const io::Scenario& s, const AimOptions& ao) {
 int run(const AimCliOptions& o) {
   refuse_overwriting_inputs(o.output, o.input.files, "-o");
   const auto scenarios = o.input.load();
-  if (scenarios.size() != 1) throw io::InputError("aim takes one scenario");
+  require_one_scenario(scenarios, "aim");
   const io::Scenario& s = scenarios[0];
   AimOptions ao;
   ao.miss_tol = io::to_si(1e-6, io::Dim::length, s.units);
@@ -145,7 +145,7 @@ int run(const AimCliOptions& o) {
 Action setup_aim(Command& app) {
   auto* sub = app.add_subcommand("aim", "Firing solution: the elevation (or speed) that hits a target point");
   auto opt = std::make_shared<AimCliOptions>();
-  opt->input.add_options(*sub);
+  opt->input.add_options(*sub, ScenarioInput::kOne);
   sub->add_option("--target", opt->target,
                   "X[,Y[,Z]] in the scenario's length unit: downrange, altitude (default target.height), lateral")
       ->type_name("X,Y,Z");

@@ -295,7 +295,7 @@ int run(const McOptions& o) {
                                      "for exact percentiles (40 bytes a sample)",
                                      o.samples, count, kMaxExactSamples));
   }
-  const io::Varier varier = load_varier(files.empty() ? "" : files[0], o.input, paths, what);
+  const io::Varier varier = load_varier(files.empty() ? "" : files[0], o.input, paths, what, "montecarlo");
   for (std::size_t p = 0; p < params.size(); ++p) read_values(params[p], p, varier);
   if (params.empty()) {  // a run, not an error; but every sample is the nominal scenario
     fmt::print(stderr, "traj: warning: --samples {}: no --vary-normal or --vary-uniform, so every sample is the same "
@@ -409,7 +409,7 @@ int run(const McOptions& o) {
 Action setup_montecarlo(Command& app) {
   auto* sub = app.add_subcommand("montecarlo", "Dispersion statistics under uncertain inputs (normal, uniform)");
   auto opt = std::make_shared<McOptions>();
-  opt->input.add_options(*sub);
+  opt->input.add_options(*sub, ScenarioInput::kOneToVary);
   sub->add_option("--samples", opt->samples, "Number of samples N (the whole run; a shard computes its share)")
       ->check(whole_number(1, UINT64_MAX));
   sub->add_option("--seed", opt->seed, "Seed: sample i depends only on (seed, i)")->check(whole_number(0, UINT64_MAX));

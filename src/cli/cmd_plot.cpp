@@ -1,6 +1,7 @@
 // traj plot: trajectories drawn as one SVG picture, one curve per scenario.
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -38,12 +39,48 @@ const io::TrajectoryColumn& column(const std::string& name) {
   return *c;
 }
 
-std::string label(std::string_view name, io::UnitSystem u) {
+// A CSV column's axis label: with the unit of `u` when the unit system is known, else the
+// header's own unit (or none).
+std::string label(const io::CsvTable& t, std::string_view name, std::optional<io::UnitSystem> u) {
   const io::TrajectoryColumn* c = io::find_trajectory_column(name);
-  return c ? io::column_label(*c, u) : std::string(name);
+  if (c && u) return io::column_label(*c, *u);
+  const std::size_t col = t.column(name);
+  const std::string_view unit = col < t.header.size() ? t.unit(col) : std::string_view();
+  return unit.empty() ? std::string(name) : fmt::format("{} ({})", name, unit);
 }
 
-// --csv: the curves of a trajectory CSV; units as --units says (default SI).
+// The unit system a header's units say ("x[ft]": english), for the columns `names`; nullopt
+// when none says (no units, or units both systems share, as t[s]). Throws for units of
+// neither system, or of both in one header.
+std::optional<io::UnitSystem> header_system(const io::CsvTable& t, const std::vector<std::string>& names) {
+  std::optional<io::UnitSystem> found;
+  std::string found_in;
+  for (const std::string& name : names) {
+    const std::size_t col = t.column(name);
+    const io::TrajectoryColumn* c = io::find_trajectory_column(name);
+    if (col == t.header.size() || !c) continue;
+    const std::string_view unit = t.unit(col);
+    if (unit.empty()) continue;
+    const std::string_view si = io::unit_symbol(c->dim, io::UnitSystem::si);
+    const std::string_view en = io::unit_symbol(c->dim, io::UnitSystem::english);
+    if (unit != si && unit != en) {
+      throw io::InputError(fmt::format("{}: column {}: unit \"{}\" is neither SI ({}) nor English ({})", t.source,
+                                       t.header[col], io::one_line(unit), si, en));
+    }
+    if (si == en) continue;
+    const io::UnitSystem u = unit == si ? io::UnitSystem::si : io::UnitSystem::english;
+    if (found && *found != u) {
+      throw io::InputError(fmt::format("{}: columns {} and {} are in different unit systems", t.source, found_in,
+                                       t.header[col]));
+    }
+    found = u;
+    found_in = t.header[col];
+  }
+  return found;
+}
+
+// --csv: the curves of a trajectory CSV; units as the header says (--header-units), else as
+// --units says, else not known (the axes are labelled without a unit).
 int run_csv(const PlotOptions& o) {
   if (!o.input.files.empty() || !o.input.sets.empty()) {
     throw io::InputError("--csv: plot either a CSV or scenarios (files, --set), not both");
@@ -55,10 +92,18 @@ int run_csv(const PlotOptions& o) {
   const std::string y = !o.y_column.empty() ? o.y_column : (o.view == "top" ? "z" : "y");
   const std::string stem = o.csv == "-" ? "stdin" : std::filesystem::path(o.csv).stem().string();
   const auto series = io::csv_series(table, x, y, stem);
-  const io::UnitSystem units = o.units == "english" ? io::UnitSystem::english : io::UnitSystem::si;
+  std::optional<io::UnitSystem> units = header_system(table, {x, y});
+  if (!o.units.empty()) {
+    const io::UnitSystem asked = o.units == "english" ? io::UnitSystem::english : io::UnitSystem::si;
+    if (units && *units != asked) {
+      throw io::InputError(fmt::format("--units {}: {}: the header's units are {}", o.units, io::clip(o.csv),
+                                       io::to_string(*units)));
+    }
+    units = asked;
+  }
   io::PlotOptions po;
-  po.x_label = label(x, units);
-  po.y_label = label(y, units);
+  po.x_label = label(table, x, units);
+  po.y_label = label(table, y, units);
   po.width = o.width;
   po.height = o.height;
   po.equal_scale = o.equal;
@@ -74,7 +119,7 @@ std::vector<io::Scenario> sweep_scenarios(const PlotOptions& o) {
   const std::vector<std::string> files = o.input.sources();
   if (files.size() > 1) throw io::InputError("plot --vary takes one scenario file");
   const io::Varier varier = load_varier(files.empty() ? "" : files[0], o.input, varied_paths(o.vary),
-                                         vary_options(o.vary));
+                                         vary_options(o.vary), "plot --vary");
   const Grid grid(o.vary, varier);
   if (grid.size() > kMaxCurves) {
     throw io::InputError(fmt::format("plot --vary: {} curves; at most {} fit in one picture", grid.size(), kMaxCurves));
@@ -152,7 +197,7 @@ Action setup_plot(Command& app) {
   sub->add_option("--y", opt->y_column, "Column on the vertical axis (default: y, or z for --view top)");
   sub->add_option("--csv", opt->csv,
                   "Plot a trajectory CSV (traj run's output; a 'scenario' column splits the curves) instead of "
-                  "solving scenarios; '-' reads stdin. Units: --units, default si");
+                  "solving scenarios; '-' reads stdin. Units: the header's (--header-units), else --units, else none");
   sub->add_option("--vary", opt->vary,
                   "Draw a sweep of one scenario: key.path=start:stop:step or key.path=a,b,c (repeat for a grid), "
                   "one curve per point")

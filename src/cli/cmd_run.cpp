@@ -3,10 +3,13 @@
 #include <optional>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "commands.hpp"
 #include "common.hpp"
 #include "output.hpp"
 #include "usage.hpp"
+#include "traj/io/error.hpp"
 #include "traj/io/limits.hpp"
 #include "traj/io/writers.hpp"
 
@@ -36,6 +39,18 @@ int run(const RunOptions& o) {
   std::vector<io::UnitSystem> systems;
   for (const auto& s : scenarios) systems.push_back(s.units);
   const std::optional<io::UnitSystem> units = header_units(o.header_units, o.format, systems);
+  // One CSV column holds one unit: a batch in both systems is refused, not written in m and ft
+  // under one header (JSON says each trajectory's units).
+  if (csv) {
+    for (const auto& s : scenarios) {
+      if (s.units == scenarios.front().units) continue;
+      const io::Scenario& f = scenarios.front();
+      throw io::InputError(fmt::format("run: the scenarios mix unit systems ({} '{}' is {}, {} '{}' is {}) and a CSV "
+                                       "column holds one unit: run them apart, or give --format json",
+                                       f.source, f.name, io::to_string(f.units), s.source, s.name,
+                                       io::to_string(s.units)));
+    }
+  }
   // One set of columns for all (--columns picks among them, in its order); with several
   // scenarios a trailing "scenario" column tells CSV rows apart.
   io::Columns cols;

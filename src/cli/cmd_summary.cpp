@@ -46,6 +46,7 @@ struct Result {
   std::size_t failed = 0;
   bool from_array = false;
   std::string first_error;
+  bool first_unreadable = false;  // first_error is a file the scenario names that could not be read
   std::vector<io::UnitSystem> units;  // of each summary in it, for --header-units
 };
 
@@ -101,6 +102,7 @@ int run(const SummaryOptions& o) {
     r.records = r.failed = 0;
     r.from_array = false;
     r.first_error.clear();
+    r.first_unreadable = false;
     r.units.clear();
     for (std::size_t k = 0; k < b.docs.size(); ++k) {
       io::parse_document_entries(b.docs[k], overrides, entries);
@@ -135,7 +137,10 @@ int run(const SummaryOptions& o) {
         }
       } else {
         ++r.failed;
-        if (r.first_error.empty()) r.first_error = e.error;
+        if (r.first_error.empty()) {
+          r.first_error = e.error;
+          r.first_unreadable = e.unreadable_file;
+        }
         if (csv) {
           io::append_error_csv(r.text, e);
         } else {
@@ -190,7 +195,7 @@ int run(const SummaryOptions& o) {
   // starts no thread.
   ordered_parallel<Batch, Result>(resolve_jobs(o.jobs), produce, work, consume, 2);
   progress.finish();
-  if (held) throw io::InputError(held->first_error);
+  if (held) throw io::InputError(held->first_error, held->first_unreadable);
   if (csv && !header_written) out.write(header());
   out.commit();
   if (o.header_units && other_units > 0) {

@@ -46,7 +46,7 @@ int run(const SweepOptions& o) {
   const std::vector<std::string> files = o.input.sources();
   if (files.size() > 1) throw io::InputError("sweep takes one scenario file");
   const std::vector<std::string> paths = varied_paths(o.vary);
-  const io::Varier varier = load_varier(files.empty() ? "" : files[0], o.input, paths, vary_options(o.vary));
+  const io::Varier varier = load_varier(files.empty() ? "" : files[0], o.input, paths, vary_options(o.vary), "sweep");
   const Grid grid(o.vary, varier);
   const Shard shard = parse_shard(o.shard);
   const std::size_t last = shard.end(grid.size());
@@ -105,7 +105,7 @@ int run(const SweepOptions& o) {
 Action setup_sweep(Command& app) {
   auto* sub = app.add_subcommand("sweep", "Summaries over a grid of varied scenario values (CSV, or JSON Lines)");
   auto opt = std::make_shared<SweepOptions>();
-  opt->input.add_options(*sub);
+  opt->input.add_options(*sub, ScenarioInput::kOneToVary);
   sub->add_option("--vary", opt->vary, "key.path=start:stop:step (inclusive) or key.path=a,b,c; repeat for a grid")
       ->type_name("KEY=SPEC")
       ->allow_extra_args(false)  // one value per --vary: a scenario file after it stays positional

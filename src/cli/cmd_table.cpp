@@ -37,7 +37,7 @@ std::string in_unit(double m, const io::TableDistance& u) { return fmt::format("
 int run(const TableOptions& o) {
   refuse_overwriting_inputs(o.output, o.input.files, "-o");
   const auto scenarios = o.input.load();
-  if (scenarios.size() != 1) throw io::InputError("table takes one scenario");
+  require_one_scenario(scenarios, "table");
   const io::Scenario& s = scenarios[0];
   const io::TableDistance every = io::parse_table_distance(o.every, s, "--every");
   const io::TableColumns columns = io::range_table_columns(s, o.columns);
@@ -91,7 +91,7 @@ int run(const TableOptions& o) {
 Action setup_table(Command& app) {
   auto* sub = app.add_subcommand("table", "Write a range table: a row at each multiple of a distance downrange");
   auto opt = std::make_shared<TableOptions>();
-  opt->input.add_options(*sub);
+  opt->input.add_options(*sub, ScenarioInput::kOne);
   sub->add_option("--every", opt->every,
                   "Distance between rows: \"100 yd\", 50 (bare: the scenario's length unit); x is printed in its unit")
       ->type_name("LENGTH")

@@ -17,8 +17,11 @@
 
 namespace traj::cli {
 
-void ScenarioInput::add_options(Command& app) {
-  app.add_option("scenarios", files, "Scenario files (JSON object, array or JSON Lines); '-' reads stdin, as does no file when stdin is not a terminal");
+void ScenarioInput::add_options(Command& app, Takes takes) {
+  const char* what = takes == kBatch ? "Scenario files (JSON object, array or JSON Lines)"
+                     : takes == kOne ? "One scenario (a JSON object, or JSON Lines or an array holding one)"
+                                     : "One scenario file (a JSON object, or one JSON Lines line)";
+  app.add_option("scenarios", files, fmt::format("{}; '-' reads stdin, as does no file when stdin is not a terminal", what));
   app.add_option("--set", sets, "Override a scenario value: key.path=value (repeatable)")->type_name("KEY=VALUE")
       ->allow_extra_args(false);  // one value per --set, so in "--set k=v -" the "-" stays positional
   // The names map to the enum; nothing else is accepted (CheckedTransformer would also take "0", "1", "2").
@@ -76,7 +79,7 @@ std::vector<io::Scenario> ScenarioInput::load() const {
       entries.clear();
       io::parse_document_entries(d, overrides, entries);
       for (io::BatchEntry& e : entries) {
-        if (!e.scenario) throw io::InputError(e.error);
+        if (!e.scenario) throw io::InputError(e.error, e.unreadable_file);
         all.push_back(std::move(*e.scenario));
       }
     }
@@ -88,6 +91,12 @@ std::vector<io::Scenario> ScenarioInput::load() const {
     }
   }
   return all;
+}
+
+void require_one_scenario(const std::vector<io::Scenario>& scenarios, const char* command) {
+  if (scenarios.size() == 1) return;
+  throw io::InputError(fmt::format("{} takes one scenario, got {} (a batch: run {} once per scenario)", command,
+                                   scenarios.size(), command));
 }
 
 SolveOptions ScenarioInput::options_for(const io::Scenario& s, double interval_override) const {

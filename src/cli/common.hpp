@@ -48,6 +48,9 @@ class Warnings {
   std::size_t settings_ = 0, incomplete_ = 0, unreached_ = 0, failed_ = 0;
 };
 
+// table's and aim's one scenario: an InputError naming `command` for a batch of several.
+void require_one_scenario(const std::vector<io::Scenario>& scenarios, const char* command);
+
 // --shard K/M (sweep, montecarlo): this process computes the K-th of M
 // contiguous blocks of the run's items [begin, end), so the shards' outputs
 // concatenated in K order are the single run's. "auto" reads K and M from a
@@ -75,7 +78,11 @@ struct ScenarioInput {
   std::vector<std::string> sets;
   SolverChoice solver = SolverChoice::automatic;
 
-  void add_options(Command& app);
+  // What the positional files may hold, for --help: a batch (run, summary, plot), one
+  // scenario (table, aim: a file of JSON Lines or an array holding one), or one scenario
+  // object to vary (sweep, montecarlo).
+  enum Takes { kBatch, kOne, kOneToVary };
+  void add_options(Command& app, Takes takes = kBatch);
   // The files to read: those given; with none (and no --set) "-" when stdin is not a
   // terminal, as if '-' were given. Throws InputError ("no scenario: ...") when there is
   // nothing to read: no file, no --set, and stdin a terminal or empty.

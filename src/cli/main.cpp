@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
     return kInternal;
   } catch (const traj::io::InputError& e) {
     fmt::print(stderr, "traj: {}\n", e.what());
-    return kInvalidInput;
+    return e.unreadable_file ? kIoError : kInvalidInput;
   } catch (const traj::io::IoError& e) {
     fmt::print(stderr, "traj: {}\n", e.what());
     return kIoError;

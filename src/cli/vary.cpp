@@ -152,7 +152,7 @@ std::vector<std::string> vary_options(const std::vector<std::string>& specs) {
 }
 
 io::Varier load_varier(const std::string& path, const ScenarioInput& in, const std::vector<std::string>& paths,
-                       const std::vector<std::string>& what) {
+                       const std::vector<std::string>& what, std::string_view command) {
   for (std::size_t i = 0; i < paths.size(); ++i) {
     io::check_key_path(paths[i], what.at(i));
     // Two values for one path: the later would silently overwrite the earlier at every point.
@@ -171,7 +171,15 @@ io::Varier load_varier(const std::string& path, const ScenarioInput& in, const s
   } else {
     src.name = path;
     if (path != "-") src.base_dir = std::filesystem::path(path).parent_path().string();
-    text = io::read_file(path);
+    // One scenario object: JSON Lines of several is a batch, refused as such (not as malformed JSON).
+    io::DocumentReader reader(path);
+    io::Document d;
+    if (reader.next(d)) text = std::move(d.text);
+    if (reader.json_lines() && reader.next(d)) {
+      throw io::InputError(fmt::format("{}: JSON Lines of several scenarios (line {} is a second one); {} varies "
+                                       "one scenario: give a file of one",
+                                       path, d.line, command));
+    }
   }
   io::Varier v(text, src, overrides, paths, what);
   if (in.solver == SolverChoice::analytic && !closed_form_applies(v.base().problem)) {

@@ -46,8 +46,9 @@ std::vector<std::string> vary_options(const std::vector<std::string>& specs);
 // runs, throws InputError naming the option for a path with an unknown key,
 // a path given twice (across --vary, --vary-normal and --vary-uniform), and a
 // path that cannot apply to the scenario (io::Varier).
+// `command` ("sweep") names the subcommand when the file holds JSON Lines of several scenarios.
 io::Varier load_varier(const std::string& path, const ScenarioInput& in, const std::vector<std::string>& paths,
-                       const std::vector<std::string>& what);
+                       const std::vector<std::string>& what, std::string_view command);
 
 // "launch.angle,wind.2," (each path a CSV column, then the summary header's); with
 // `units` (--header-units), each path with the unit its values are in: "launch.speed[ft/s]".

@@ -149,6 +149,7 @@ void parse_document_entries(const Document& d, const std::vector<Override>& over
       e.scenario = detail::build_scenario(j, prefix, src, index);
     } catch (const InputError& err) {
       e.error = fmt::format("{}: {}", location(d), err.what());
+      e.unreadable_file = err.unreadable_file;
     }
     out.push_back(std::move(e));
   };

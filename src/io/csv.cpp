@@ -15,7 +15,18 @@ std::size_t CsvTable::column(std::string_view name) const {
   for (std::size_t i = 0; i < header.size(); ++i) {
     if (header[i] == name) return i;
   }
+  for (std::size_t i = 0; i < header.size(); ++i) {  // --header-units: "x[m]"
+    const std::string_view h = header[i];
+    if (h.size() > name.size() + 2 && h.starts_with(name) && h[name.size()] == '[' && h.back() == ']') return i;
+  }
   return header.size();
+}
+
+std::string_view CsvTable::unit(std::size_t col) const {
+  const std::string_view h = header.at(col);
+  const std::size_t open = h.find('[');
+  if (open == std::string_view::npos || open == 0 || h.back() != ']') return {};
+  return h.substr(open + 1, h.size() - open - 2);
 }
 
 CsvTable parse_csv(std::string_view text, std::string_view source) {

@@ -42,7 +42,7 @@ struct Varier::Impl {
       zero(s);
       return s;
     } catch (const InputError& e) {
-      throw InputError(fmt::format("{}: {}", src.name, e.what()));
+      throw InputError(fmt::format("{}: {}", src.name, e.what()), e.unreadable_file);
     }
   }
 };
@@ -62,7 +62,7 @@ Varier::Varier(const std::string& text, const SourceInfo& src, const std::vector
     m.base = detail::build_scenario(m.doc, "", src, 0, false);
     if (m.base.values->launch.zero) m.zero_sight_angle = detail::solve_zero(m.base);  // once, on the nominal scenario
   } catch (const InputError& e) {
-    throw InputError(fmt::format("{}: {}", src.name, e.what()));
+    throw InputError(fmt::format("{}: {}", src.name, e.what()), e.unreadable_file);
   }
   for (const std::string& path : paths) {
     m.setters.push_back(detail::value_setter(*m.base.values, path));
@@ -153,7 +153,7 @@ void Varier::apply(const std::vector<double>& values, Scenario& out) const {
     out.values = std::move(v);
     m.zero(out);
   } catch (const InputError& e) {
-    throw InputError(fmt::format("{}: {}", m.src.name, e.what()));
+    throw InputError(fmt::format("{}: {}", m.src.name, e.what()), e.unreadable_file);
   }
 }
 

@@ -58,6 +58,14 @@ void apply_override(json& doc, const Override& o) {
   }
   json value = json::parse(o.value, nullptr, false);
   if (value.is_discarded()) value = o.value;  // not JSON: a plain string ("30 deg", "english")
+  // A file named on the command line is relative to the current directory, not to the scenario
+  // file (docs/scenario-format.md, "Files"): found now, and given to the reader as absolute.
+  if (value.is_string() && detail::names_file(o.path)) {
+    const std::string& name = value.get_ref<const std::string&>();
+    if (!name.empty() && std::filesystem::path(name).is_relative()) {
+      value = std::filesystem::absolute(find_data_file(name, "")).lexically_normal().string();
+    }
+  }
   // key=null takes the key out (its default applies): null is no value in a scenario.
   if (value.is_null() && parent) {
     parent->erase(last);
@@ -244,7 +252,7 @@ std::vector<Scenario> parse_scenarios(std::string_view text, const SourceInfo& s
       out.push_back(detail::build_scenario(doc, "", src, 0));
     }
   } catch (const InputError& e) {
-    throw InputError(fmt::format("{}: {}", src.name, e.what()));
+    throw InputError(fmt::format("{}: {}", src.name, e.what()), e.unreadable_file);
   }
   return out;
 }

@@ -31,6 +31,10 @@ void Checker::fail(std::string_view path, std::string_view what) const {
   throw InputError(fmt::format("{}: {}", join_path(prefix, path), what));
 }
 
+void Checker::fail_file(std::string_view path, std::string_view what, bool unreadable) const {
+  throw InputError(fmt::format("{}: {}", join_path(prefix, path), what), unreadable);
+}
+
 std::string Checker::show(double si, Dim d) const { return show_quantity(si, d, units); }
 
 void Checker::positive(std::string_view path, double si, Dim d) const {
@@ -173,7 +177,7 @@ DragDef derive_drag(const Checker& c, const DragValues& d) {
     c.positive("drag.cd", *d.cd, Dim::none);
     def.model = QuadraticDrag{ConstantCd{*d.cd}};
   } else if (table) {
-    if (!d.cd_table) c.fail("drag.cd_table", d.cd_table_error);
+    if (!d.cd_table) c.fail_file("drag.cd_table", d.cd_table_error, d.cd_table_unreadable);
     def.model = QuadraticDrag{*d.cd_table};
   } else {
     StandardDrag sd;

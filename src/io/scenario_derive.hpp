@@ -16,6 +16,8 @@ struct Checker {
   UnitSystem units = UnitSystem::si;
 
   [[noreturn]] void fail(std::string_view path, std::string_view what) const;
+  // fail(), for a file the key names that could not be read when `unreadable` (exit 3).
+  [[noreturn]] void fail_file(std::string_view path, std::string_view what, bool unreadable) const;
   std::string show(double si, Dim d) const;
   void positive(std::string_view path, double si, Dim d) const;
   void non_negative(std::string_view path, double si, Dim d) const;

@@ -19,5 +19,7 @@ json parse_document(std::string_view text, std::string_view source, std::size_t 
 Scenario build_scenario(const json& j, const std::string& prefix, const SourceInfo& src, std::size_t index,
                         bool zero = true);
 void apply_scenario_override(json& doc, const Override& o);
+// Whether the key of a dotted path names a data file (drag.cd_table, rocket.motor, a stage's motor).
+bool names_file(std::string_view dotted_path);
 
 }  // namespace traj::io::detail

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "scenario_detail.hpp"
 #include "scenario_table.hpp"
 #include "traj/io/error.hpp"
 
@@ -96,3 +97,12 @@ std::vector<std::string> scenario_key_paths() {
 }
 
 }  // namespace traj::io
+
+namespace traj::io::detail {
+
+bool names_file(std::string_view dotted_path) {
+  const ScenarioKey* k = keys::find_key(dotted_path);
+  return k && (k->read == &read_cd_table || k->read == &read_rocket_motor || k->read == &read_stage_motor);
+}
+
+}  // namespace traj::io::detail

@@ -18,12 +18,6 @@ namespace traj::io::detail {
 
 namespace {
 
-std::string resolve(const SourceInfo& src, const std::string& rel) {
-  const std::filesystem::path p(rel);
-  if (p.is_absolute() || src.base_dir.empty()) return rel;
-  return (std::filesystem::path(src.base_dir) / p).string();
-}
-
 template <class T>
 T& field(const ScenarioKey& k, ScenarioValues& v, std::size_t i) {
   return *std::get<T*>(k.at(v, i).to);
@@ -108,11 +102,12 @@ void read_twist(const Reader& r, const ScenarioKey& k, ScenarioValues& v, std::s
 // A file the scenario names, loaded once here; why it could not be is derive()'s to report.
 template <class File, class Load>
 void load_file(const std::string& path, const SourceInfo& src, std::shared_ptr<const File>& out, std::string& error,
-               Load load) {
+               bool& unreadable, Load load) {
   try {
-    out = std::make_shared<const File>(load(resolve(src, path)));
+    out = std::make_shared<const File>(load(find_data_file(path, src.base_dir)));
   } catch (const IoError& e) {
     error = e.what();
+    unreadable = true;
   } catch (const InputError& e) {  // a damaged file: its name and line
     error = e.what();
   }
@@ -122,12 +117,12 @@ void read_cd_table(const Reader& r, const ScenarioKey& k, ScenarioValues& v, std
   DragValues& d = v.drag;
   d.cd_table_path = r.string(k.name);
   if (d.cd_table_path.empty()) r.fail(k.name, "expected a file name (a Mach, Cd CSV table), got an empty string");
-  load_file(d.cd_table_path, src, d.cd_table, d.cd_table_error, [](const std::string& p) { return load_cd_table(p); });
+  load_file(d.cd_table_path, src, d.cd_table, d.cd_table_error, d.cd_table_unreadable, [](const std::string& p) { return load_cd_table(p); });
 }
 
 void read_motor(const Reader& r, const ScenarioKey& k, StageValues& s, const SourceInfo& src) {
   s.motor_path = r.string(k.name);
-  load_file(s.motor_path, src, s.motor, s.motor_error, [](const std::string& p) { return load_motor(p); });
+  load_file(s.motor_path, src, s.motor, s.motor_error, s.motor_unreadable, [](const std::string& p) { return load_motor(p); });
 }
 
 void read_rocket_motor(const Reader& r, const ScenarioKey& k, ScenarioValues& v, std::size_t, const SourceInfo& src) {

@@ -70,7 +70,7 @@ ConstantBurn burn_of(const Checker& c, const StageAt& at) {
 double derive_motor(const Checker& c, const StageAt& at, ConstantBurn cb, StageDef& out) {
   const StageValues& r = *at.values;
   if (!r.motor_path.empty()) {
-    if (!r.motor) c.fail(at.key("motor"), r.motor_error);
+    if (!r.motor) c.fail_file(at.key("motor"), r.motor_error, r.motor_unreadable);
     const MotorFile& m = *r.motor;
     out.motor = m.curve;
     out.propellant_mass = m.propellant_mass;

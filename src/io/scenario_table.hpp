@@ -131,7 +131,7 @@ inline constexpr ScenarioKey kDrag[] = {
     {"cd", K::quantity_or_word, Dim::none, kSmoothSphere, O::count_, "",
      "Constant drag coefficient, or \"smooth_sphere\" for C_d(Re) of a smooth sphere.", kDragCd},
     {"cd_table", K::text, Dim::none, {}, O::count_, "",
-     "CSV file of C_d against Re or Mach, relative to the scenario file.", nullptr, {}, &detail::read_cd_table},
+     "CSV file of C_d against Re or Mach, relative to the scenario file (--set: the current directory), then TRAJ_DATA_PATH, then share/traj/data.", nullptr, {}, &detail::read_cd_table},
     {"model", K::word, Dim::none, kDragModels, O::count_, "", "A standard drag function (any letter case).", AT(drag.model), {}, nullptr, true},
     {"bc", K::quantity, Dim::areal_density, {}, O::count_, "", "Ballistic coefficient of the standard drag function.", AT(drag.bc)},
     {"form_factor", K::quantity, Dim::none, {}, O::count_, "", "Form factor instead of bc (with body mass and diameter).", AT(drag.form_factor)},
@@ -218,7 +218,7 @@ inline constexpr ScenarioKey kOutput[] = {
 
 inline constexpr ScenarioKey kRocket[] = {
     {"motor", K::text, Dim::none, {}, O::count_, "",
-     "RASP .eng or RockSim .rse thrust curve file, relative to the scenario file.", nullptr, {}, &detail::read_rocket_motor},
+     "RASP .eng or RockSim .rse thrust curve file, relative to the scenario file (--set: the current directory), then TRAJ_DATA_PATH, then share/traj/data.", nullptr, {}, &detail::read_rocket_motor},
     {"initial_mass", K::quantity, Dim::mass, {}, O::count_, "", "Instead of body.mass: the mass at ignition.", AT(rocket.initial_mass)},
     {"propellant_mass", K::quantity, Dim::mass, {}, O::count_, "", "Propellant (body.mass is then the dry mass).", AT(rocket.own.propellant_mass)},
     {"burn_rate", K::quantity, Dim::mass_rate, {}, O::count_, "", "Mass burned per time (> 0).", AT(rocket.own.burn_rate)},

@@ -57,6 +57,7 @@ struct DragValues {
   std::string cd_table_path;  // as written ("" = absent)
   std::shared_ptr<const TableCd> cd_table;  // loaded once by the parser
   std::string cd_table_error;                // why it could not be, reported by derive()
+  bool cd_table_unreadable = false;          // ... because it could not be read (not: its content is bad)
   std::optional<std::string> model;          // a standard drag function, as written ("G7")
   OptD bc;                                   // kg/m^2, ballistic coefficient
   OptD form_factor;                          // dimensionless, i = C_D / C_D,std
@@ -135,6 +136,7 @@ struct StageValues {
   std::string motor_path;  // as written ("" = absent)
   std::shared_ptr<const MotorFile> motor;  // loaded once by the parser
   std::string motor_error;                 // why it could not be, reported by derive()
+  bool motor_unreadable = false;           // ... because it could not be read (not: its content is bad)
   OptD propellant_mass;    // kg
   OptD burn_rate;          // kg/s
   OptD exhaust_velocity;   // m/s

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +17,42 @@
 #include "traj/io/limits.hpp"
 
 namespace traj::io {
+
+// The installed data directory (CMake: CMAKE_INSTALL_FULL_DATADIR/traj/data).
+#ifndef TRAJ_INSTALL_DATADIR
+#define TRAJ_INSTALL_DATADIR "/usr/local/share/traj/data"
+#endif
+
+std::vector<std::string> data_search_path() {
+  std::vector<std::string> dirs;
+  if (const char* env = std::getenv("TRAJ_DATA_PATH")) {
+    const std::string_view all(env);
+    for (std::size_t start = 0; start <= all.size();) {
+      std::size_t colon = all.find(':', start);
+      if (colon == std::string_view::npos) colon = all.size();
+      if (colon > start) dirs.emplace_back(all.substr(start, colon - start));
+      start = colon + 1;
+    }
+  }
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) dirs.push_back((exe.parent_path().parent_path() / "share" / "traj" / "data").string());
+  if (dirs.empty() || dirs.back() != TRAJ_INSTALL_DATADIR) dirs.emplace_back(TRAJ_INSTALL_DATADIR);
+  return dirs;
+}
+
+std::string find_data_file(const std::string& name, const std::string& base_dir) {
+  const std::filesystem::path p(name);
+  if (name.empty() || p.is_absolute()) return name;
+  const std::string first = base_dir.empty() ? name : (std::filesystem::path(base_dir) / p).string();
+  std::error_code ec;
+  if (std::filesystem::exists(first, ec)) return first;
+  for (const std::string& dir : data_search_path()) {
+    const std::filesystem::path c = std::filesystem::path(dir) / p;
+    if (std::filesystem::is_regular_file(c, ec)) return c.string();
+  }
+  return first;
+}
 
 namespace {
 

@@ -167,8 +167,6 @@ const BadDrag kBadDrags[] = {
     {"DensityWithIsa",
      R"({"body":{"mass":1,"diameter":0.1},"drag":{"cd":0.5},"atmosphere":{"model":"isa","density":1},"launch":{"speed":10}})",
      "atmosphere.density: not used with model \"isa\""},
-    {"MissingTable", R"({"body":{"mass":1,"diameter":0.1},"drag":{"cd_table":"/no/such.csv"},"launch":{"speed":10}})",
-     "drag.cd_table: /no/such.csv: cannot open"},
     {"WindLayersOrder",
      R"({"wind":{"layers":[{"altitude":10,"velocity":[1,0,0]},{"altitude":5,"velocity":[1,0,0]}]},"launch":{"speed":10}})",
      "wind.layers[1].altitude: layers must be in strictly increasing altitude"},

@@ -34,6 +34,15 @@ const std::string kTwoArray =
     "[\n {\"name\":\"a\",\"launch\":{\"speed\":20,\"angle\":30}},\n"
     " {\"name\":\"b\",\"units\":\"english\",\"launch\":{\"speed\":60,\"angle\":45}}\n]\n";
 
+// The same, both in English units: one CSV holds one unit system (a run of both is refused).
+std::string english(std::string scenarios) {
+  for (std::size_t at = 0; (at = scenarios.find("{\"name\":\"a\",", at)) != std::string::npos;) {
+    scenarios.insert(at + 12, "\"units\":\"english\",");
+    at += 12;
+  }
+  return scenarios;
+}
+
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -51,13 +60,13 @@ std::string last_row(const std::string& csv, const std::string& name) {
 
 TEST(Pipes, RunReadsJsonLinesAndArraysFromStdinWithoutDash) {
   for (const std::string& input : {kTwoLines, kTwoArray}) {
-    const RunResult r = run_traj({"run", "--interval", "0.5"}, input);  // no file: stdin, as with '-'
+    const RunResult r = run_traj({"run", "--interval", "0.5"}, english(input));  // no file: stdin, as with '-'
     ASSERT_EQ(r.rc, 0) << r.err;
     const auto ls = lines(r.out);
     ASSERT_FALSE(ls.empty());
     EXPECT_EQ(ls[0], "t,x,y,z,vx,vy,vz,speed,scenario");
-    // Each scenario lands at the vacuum range, in its own units.
-    const double ra = book::table_6_1::R(20, 30 * kDeg, book::table_6_1::T(20, 30 * kDeg, kG));
+    // Each scenario lands at the vacuum range.
+    const double ra = book::table_6_1::R(20, 30 * kDeg, book::table_6_1::T(20, 30 * kDeg, kGft));
     const double rb = book::table_6_1::R(60, 45 * kDeg, book::table_6_1::T(60, 45 * kDeg, kGft));
     EXPECT_NEAR(csv_value(ls[0], last_row(r.out, "a"), "x"), ra, kRel * ra);
     EXPECT_NEAR(csv_value(ls[0], last_row(r.out, "b"), "x"), rb, kRel * rb);
@@ -150,7 +159,7 @@ TEST(Pipes, ColumnsSelectAndOrderCsvAndJson) {
   EXPECT_NEAR(row["speed"].get<double>(), 20.0, kRel * 20.0);
 
   // A batch: the scenario column only where asked for.
-  const RunResult b = run_traj({"run", "--columns", "scenario,x", "-"}, kTwoLines);
+  const RunResult b = run_traj({"run", "--columns", "scenario,x", "--set", "units=english", "-"}, kTwoLines);
   ASSERT_EQ(b.rc, 0) << b.err;
   EXPECT_EQ(lines(b.out)[0], "scenario,x");
 
@@ -277,7 +286,7 @@ TEST(Pipes, OutputFileAndDevFull) {
   std::remove(file.c_str());
   rmdir(dir.c_str());
   for (const std::vector<std::string>& args :
-       {std::vector<std::string>{"run", "--columns", "t,x", "-o", "/dev/full"},
+       {std::vector<std::string>{"run", "--columns", "t,x", "--set", "units=english", "-o", "/dev/full", "-"},
         {"run", "--format", "json", "--pretty", "-o", "/dev/full"},
         {"summary", "--format", "csv", "--header-units", "-o", "/dev/full"}}) {
     const RunResult f = run_traj(args, kTwoLines);

@@ -154,8 +154,6 @@ const BadRocket kBadRockets[] = {
     {"MotorAndBurnRate", R"({"body":{"mass":1},"rocket":{"motor":"x.eng","burn_rate":1}})",
      "rocket.burn_rate: not used with motor"},
     {"MotorWithoutBody", R"({"rocket":{"motor":"x.eng"}})", "body.mass: required with rocket.motor"},
-    {"MissingMotorFile", R"({"body":{"mass":1},"rocket":{"motor":"/no/such/motor.eng"}})",
-     "rocket.motor: /no/such/motor.eng: cannot open"},
     {"MotorWrongType", R"({"body":{"mass":1},"rocket":{"motor":"/no/such/motor.txt"}})",
      "unknown motor file type \".txt\""},
     {"RocketAndMassRate", R"({"body":{"mass":1},"rocket":{"propellant_mass":1,"burn_rate":1,"exhaust_velocity":100},"mass_rate":{"rate":1}})",

@@ -24,7 +24,8 @@ parallel)
   done
   "$TRAJ" $MC --samples-out "$T/single.samples" > /dev/null
   parallel -k "$TRAJ" $MC --shard {}/4 --samples-out "$T/s{}.samples" ::: 0 1 2 3 > /dev/null
-  cat "$T/s0.samples" "$T/s1.samples" "$T/s2.samples" "$T/s3.samples" > "$T/merged.samples"
+  # The single run's records but for each one's shard column (K/4 there, 0/1 here)
+  cat "$T/s0.samples" "$T/s1.samples" "$T/s2.samples" "$T/s3.samples" | sed 's|,[0-3]/4,|,0/1,|' > "$T/merged.samples"
   cmp "$T/single.samples" "$T/merged.samples" || fail "montecarlo: 4 sample shards differ from the single run"
   [ "$(wc -l < "$T/single.samples")" -eq 1002 ] || fail "montecarlo: expected a header and 1001 samples"
   ;;

@@ -60,6 +60,7 @@ struct BatchEntry {
   std::string error;        // one line naming the source and JSON path
   std::size_t index = 0;    // position in its source (array element or JSON Lines document)
   bool from_array = false;  // the document was an array (a batch in one file)
+  bool unreadable_file = false;  // the error is a file the scenario names that could not be read (InputError's)
 };
 
 // Parses a document: one entry for an object (or malformed JSON), one per

@@ -14,8 +14,11 @@ struct CsvTable {
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;  // each header.size() wide
   std::vector<std::size_t> lines;              // line number each row starts on
-  // Index of the header column `name`, or header.size().
+  // Index of the header column `name` (also written with its unit, "x[m]", as
+  // --header-units writes it), or header.size().
   std::size_t column(std::string_view name) const;
+  // The unit a header column names ("m" of "x[m]"), or "" when it names none.
+  std::string_view unit(std::size_t col) const;
 };
 
 // Throws InputError ("shot.csv:7: 3 fields, the header has 9") for ragged

@@ -42,7 +42,12 @@ std::string closest(std::string_view word, std::span<const std::string_view> can
 
 // Invalid input: the message names the JSON path or the file and line. Exit 2.
 struct InputError : std::runtime_error {
-  explicit InputError(std::string_view what) : std::runtime_error(one_line(what)) {}
+  explicit InputError(std::string_view what, bool unreadable = false)
+      : std::runtime_error(one_line(what)), unreadable_file(unreadable) {}
+  // The input names a file (a motor, a C_D table) that could not be read: exit 3, as for an
+  // unreadable input file (README, Exit codes); in a batch it is that entry's error, as any.
+  // A message that wraps this one keeps it (`InputError(text, e.unreadable_file)`).
+  bool unreadable_file = false;
 };
 
 // A file could not be read or written. Exit 3.

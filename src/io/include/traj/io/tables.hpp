@@ -6,6 +6,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "traj/forces/drag.hpp"
 
@@ -29,5 +30,15 @@ std::string_view standard_drag_function_name(std::string_view name);
 
 // Reads a whole file; throws IoError naming it.
 std::string read_file(const std::string& path);
+
+// Where a data file a scenario names (a C_D table, a motor) is: an absolute
+// `name` as it is; a relative one in `base_dir` (the directory of the file that
+// names it; "" for the current directory, as for --set), then in each
+// directory of TRAJ_DATA_PATH (':'-separated), then in the installed
+// share/traj/data (beside the executable's bin/, then the configured prefix's).
+// The first that exists; none: `name` in `base_dir`, so the error names it.
+std::string find_data_file(const std::string& name, const std::string& base_dir);
+// The directories searched after `base_dir`, in order (for messages and docs).
+std::vector<std::string> data_search_path();
 
 }  // namespace traj::io
