@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 traj=${1:-build/traj}
-# The book's Figure 6-10: the Cannon2 shot without drag and with linear drag.
+# Like the book's Figure 6-10: a shot without drag and with linear drag (illustrative inputs).
 "$traj" plot scenarios/fig6-10_cannon.json \
   --title "Figure 6-10: cannon trajectories with and without drag" -o docs/fig6-10.svg
 # The book's Figure 6-11: vy of a linear-drag fall from rest tends to -m g / k = -107.25 ft/s.

@@ -205,7 +205,7 @@ Action setup_plot(Command& app) {
       ->allow_extra_args(false);
   sub->add_option("--interval", opt->interval,
                   "Time between points: 0.05, \"50 ms\" (bare: seconds; default: scenario output.interval, else "
-                  "~100-250)")
+                  "100-250 points over the flight time without drag)")
       ->type_name("TIME")
       ->transform(positive_si_quantity("--interval", io::Dim::time));
   sub->add_option("--title", opt->title, "Title (default: the scenario's name, or 'N trajectories')");

@@ -86,7 +86,7 @@ Action setup_run(Command& app) {
   opt->input.add_options(*sub);
   sub->add_option("--interval", opt->interval,
                   "Time between rows: 0.05, \"50 ms\" (bare: seconds; default: scenario output.interval, else "
-                  "~100-250 rows)")
+                  "100-250 rows over the flight time without drag)")
       ->type_name("TIME")
       ->transform(positive_si_quantity("--interval", io::Dim::time));
   sub->add_option("--format", opt->format, "csv or json")->check(one_of({"csv", "json"}));

@@ -36,7 +36,10 @@ void Progress::draw(bool final) {
   std::string line = total_ > 0 ? fmt::format("\r{}/{} ({:.0f}%)", done_, total_, 100.0 * done_ / total_)
                                 : fmt::format("\r{}", done_);
   line += fmt::format("  {:.0f}/s", rate);
-  if (total_ > 0 && rate > 0.0 && !final) line += fmt::format("  {:.0f} s left", (total_ - done_) / rate);
+  // The time left only once a few percent is done: the first blocks' rate (start-up, the
+  // threads' first work) said "249235 s left" of a run that took a minute.
+  const bool settled = done_ * 100 >= total_ * kEtaAfterPercent && done_ > 0;
+  if (total_ > 0 && rate > 0.0 && !final && settled) line += fmt::format("  {:.0f} s left", (total_ - done_) / rate);
   line += "   ";
   std::fputs(line.c_str(), stderr);
   std::fflush(stderr);

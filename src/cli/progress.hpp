@@ -1,6 +1,6 @@
 #pragma once
 // Progress on stderr for long batches, sweeps and Monte Carlo runs: done/total,
-// rate and time left, redrawn at most five times a second, and only when
+// rate and time left (once 3 % is done), redrawn at most five times a second, and only when
 // stderr is a terminal (nothing at all in pipes, files and tests).
 #include <chrono>
 #include <cstddef>
@@ -9,6 +9,8 @@ namespace traj::cli {
 
 class Progress {
  public:
+  // The time left is shown once this share of the work is done.
+  static constexpr std::size_t kEtaAfterPercent = 3;
   // total = 0 when unknown (a stream on stdin).
   explicit Progress(std::size_t total);
   ~Progress();

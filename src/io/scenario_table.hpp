@@ -212,7 +212,7 @@ inline constexpr ScenarioKey kSolver[] = {
 };
 
 inline constexpr ScenarioKey kOutput[] = {
-    {"interval", K::quantity, Dim::time, {}, O::count_, "a 1-2-5 step giving 100-250 rows",
+    {"interval", K::quantity, Dim::time, {}, O::count_, "a 1-2-5 step giving 100-250 rows over the flight time without drag",
      "Time between trajectory rows.", AT(output_interval)},
 };
 

@@ -57,7 +57,8 @@ std::vector<Scenario> parse_scenarios(std::string_view text, const SourceInfo& s
 // Reads a file ("-" = stdin) and parses it. Throws IoError if unreadable.
 std::vector<Scenario> load_scenarios(const std::string& path, const std::vector<Override>& overrides);
 
-// Output interval when none is given: a 1-2-5 step giving ~100-250 rows.
+// Output interval when none is given: a 1-2-5 step giving 100-250 rows over the flight time
+// without drag (flight_time_estimate); the flight itself may be shorter or longer.
 double default_interval(const Scenario& s);
 
 }  // namespace traj::io
