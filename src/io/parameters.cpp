@@ -1,6 +1,7 @@
 #include "traj/io/parameters.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <optional>
 
 #include <fmt/format.h>
@@ -41,7 +42,7 @@ struct Varier::Impl {
       zero(s);
       return s;
     } catch (const InputError& e) {
-      throw InputError(fmt::format("{}: {}", src.name, e.what()));
+      throw InputError(fmt::format("{}: {}", src.name, e.what()), e.unreadable_file);
     }
   }
 };
@@ -61,7 +62,7 @@ Varier::Varier(const std::string& text, const SourceInfo& src, const std::vector
     m.base = detail::build_scenario(m.doc, "", src, 0, false);
     if (m.base.values->launch.zero) m.zero_sight_angle = detail::solve_zero(m.base);  // once, on the nominal scenario
   } catch (const InputError& e) {
-    throw InputError(fmt::format("{}: {}", src.name, e.what()));
+    throw InputError(fmt::format("{}: {}", src.name, e.what()), e.unreadable_file);
   }
   for (const std::string& path : paths) {
     m.setters.push_back(detail::value_setter(*m.base.values, path));
@@ -94,6 +95,15 @@ Varier::~Varier() = default;
 Varier::Varier(Varier&&) noexcept = default;
 
 const Scenario& Varier::base() const { return impl_->base; }
+
+std::string Varier::digest() const {
+  std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a offset basis and prime (64-bit)
+  for (const char c : impl_->doc.dump()) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ULL;
+  }
+  return fmt::format("{:016x}", h);
+}
 const std::vector<std::string>& Varier::paths() const { return impl_->paths; }
 bool Varier::direct(std::size_t i) const { return impl_->setters.at(i).has_value(); }
 
@@ -143,7 +153,7 @@ void Varier::apply(const std::vector<double>& values, Scenario& out) const {
     out.values = std::move(v);
     m.zero(out);
   } catch (const InputError& e) {
-    throw InputError(fmt::format("{}: {}", m.src.name, e.what()));
+    throw InputError(fmt::format("{}: {}", m.src.name, e.what()), e.unreadable_file);
   }
 }
 
