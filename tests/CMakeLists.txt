@@ -108,12 +108,16 @@ if(TRAJ_REFERENCE_PYTHON)
   add_test(NAME reference.g7_point_mass COMMAND ${TRAJ_REFERENCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reference/compare_table.py
                                                 $<TARGET_FILE:traj> ${PROJECT_SOURCE_DIR})
   set_tests_properties(reference.g7_point_mass PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  # The line-of-sight range table (issue 23: the .308 at 30 deg) against an independent scipy model.
+  add_test(NAME reference.line_of_sight COMMAND ${TRAJ_REFERENCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reference/compare_line_of_sight.py
+                                                $<TARGET_FILE:traj> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(reference.line_of_sight PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
   # traj schema against the parser on every shipped scenario (Debian's python3-jsonschema; skips, 77, without it).
   add_test(NAME schema.validate COMMAND ${TRAJ_REFERENCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_schema.py
                                         $<TARGET_FILE:traj> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/schema)
   set_tests_properties(schema.validate PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
 else()
-  message(STATUS "python3 not found: the tests reference.g7_point_mass and schema.validate are not registered")
+  message(STATUS "python3 not found: the tests reference.g7_point_mass, reference.line_of_sight and schema.validate are not registered")
 endif()
 
 # The golden test: every shipped scenario through summary, run and table, byte for byte

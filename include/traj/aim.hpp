@@ -56,11 +56,12 @@ struct LaunchPolar {
 LaunchPolar launch_polar(const Problem& p);
 
 // How each candidate becomes a problem: the scenario with the launch `l` and
-// the target plane at `target_height` (m), or empty when the scenario does
-// not allow that launch. A scenario's family comes from its typed values and
+// the impact plane at `target_height` (m; none: the scenario's own planes,
+// a shooter's scenario perhaps without a ground), or empty when the scenario
+// does not allow that launch. A scenario's family comes from its typed values and
 // the one derivation (io::launch_family), so a rocket's direction, a
 // declared launch case and every derived field follow the candidate.
-using LaunchFamily = std::function<std::optional<Problem>(const LaunchPolar& l, double target_height)>;
+using LaunchFamily = std::function<std::optional<Problem>(const LaunchPolar& l, std::optional<double> target_height)>;
 
 // Elevation(s) at the problem's launch speed (and azimuth, unless target.z is given).
 AimResult aim_angle(const Problem& p, const LaunchFamily& family, const AimTarget& t, const AimOptions& o = {});
@@ -90,8 +91,16 @@ struct ZeroSolution {
   double angle = 0.0;        // rad, launch elevation above the horizontal
   double sight_angle = 0.0;  // rad, the bore above the line of sight
   double miss = 0.0;         // m, |drop| at `distance` of the verifying flight (line of sight level); NaN: not reached
-  RangeRow at_zero;          // that flight's row at `distance`
+  RangeRow at_zero;          // that flight's row at `distance` (aim_target: its hit on the target plane)
 };
 ZeroSolution aim_zero(const Problem& p, const LaunchFamily& family, double distance, const AimOptions& o = {});
+
+// Aiming at the target plane (TargetDef::distance): the elevation, at the
+// problem's speed and azimuth and with its look angle, whose flight strikes
+// the target plane on the line of sight (drop 0), the lowest such; found as
+// the zero is (the same bracket and Brent's method), on the hit of each
+// candidate's flight (Summary::target). `at_zero` is the verifying hit,
+// `miss` its |drop|; not found without a target distance.
+ZeroSolution aim_target(const Problem& p, const LaunchFamily& family, const AimOptions& o = {});
 
 }  // namespace traj

@@ -52,8 +52,15 @@ struct SightDef {
   double look_angle = 0.0;  // rad, -90..90 deg
 };
 
+// Where a flight ends: the horizontal impact plane (the ground, or a plane
+// `height` above it) and the shooter's vertical target plane.
 struct TargetDef {
-  double height = 0.0;  // m, altitude of the impact plane
+  double height = 0.0;  // m, altitude of the horizontal impact plane
+  bool ground = true;   // whether that plane is there (a shooter's scenario has none unless it gives one)
+  // m, > 0: the vertical target plane, at this slant range along the line of
+  // sight (SightDef) from the sight; perpendicular to the horizontal launch
+  // azimuth. None: no target plane.
+  std::optional<double> distance;
 };
 
 enum class Method { dopri5, dop853, rk4, euler };

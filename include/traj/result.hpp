@@ -74,12 +74,35 @@ struct FlightEvent {
   std::optional<EventPoint> point;
 };
 
+// A point of the flight measured against the shooter's line of sight
+// (Problem::sight, traj::sightline): a range table's row, the hit on the
+// target plane. SI; the io layer converts (MOA, mil, inches).
+struct SightPoint {
+  double distance = 0.0;       // m, slant range of the point along the line of sight, from the sight
+  double horizontal = 0.0;     // m, downrange of the launch point along the azimuth (horizontal)
+  double t = 0.0;              // s
+  StateVec x = StateVec::Zero();  // the state there
+  double lateral = 0.0;        // m, to the right of the vertical plane of the azimuth through the launch point
+  double speed = 0.0;          // m/s, |v|
+  double mach = 0.0;           // |v - wind| / c, at the body's altitude
+  double drop = 0.0;           // m, below the line of sight (perpendicular to it, in the vertical plane)
+  double windage = 0.0;        // m, to the right of the line of sight
+  double drop_angle = 0.0;     // rad, the drop seen from the sight: atan2(drop, distance along the line)
+  double windage_angle = 0.0;  // rad, likewise
+  double energy = 0.0;         // J, m v^2 / 2
+  double path_angle = 0.0;     // rad, flight-path angle above the horizontal (negative descending)
+  // m, Litz's estimate at t (traj::spin_drift_at: + right for a right-hand twist), when the
+  // problem has a twist and drag; else none. Not part of windage: the point-mass flight does not drift.
+  std::optional<double> spin_drift;
+};
+
 // What a run says happened. `final_state` is always there; the event fields
 // only when the event happened:
 //   impact, time_of_flight, range: the body reached the target plane descending
 //     (status impact; the plane is the ground when target.height is 0). A run
 //     that stopped first (max_time, ...) or came down to the ground below a
 //     higher plane (status ground) has none.
+//   target: the body reached the shooter's vertical target plane (status target).
 //   apex: the highest point where the vertical speed crossed zero from + to -.
 //     A body launched level or downward that never rises, or a run stopped
 //     while still climbing, has none.
@@ -107,6 +130,7 @@ struct Summary {
   std::vector<FlightEvent> events;          // in time order (numeric solver; the closed form: apogee, impact)
   std::optional<double> stability_factor;   // Miller's Sg at the muzzle (body.twist and drag on)
   std::optional<double> spin_drift;         // m along z at the impact, Litz's estimate (body.twist and drag on, status impact)
+  std::optional<SightPoint> target;         // on the vertical target plane (status target)
 };
 
 double impact_angle_deg(const Vec3& v);  // below the horizontal, positive when descending

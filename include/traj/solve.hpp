@@ -16,13 +16,17 @@ namespace traj {
 // grid's times are, so 0.1 gives 0.3, not 0.30000000000000004). Each is
 // located inside its step on the step's dense output, like the impact; with
 // a finite `to` the run ends on the last row (Status::downrange).
+// With `along_sight` the distances are ranges along the problem's line of
+// sight from the sight (traj::sightline): each row is where the flight
+// crosses the plane perpendicular to the line at that range (a range table's).
 struct DownrangeGrid {
   double every = 0.0;  // m; 0: no rows
   double to = std::numeric_limits<double>::infinity();  // m
+  bool along_sight = false;
 };
 
 // Receives each downrange row, in order: its distance (m) and the state
-// there (the horizontal position exactly `distance` downrange).
+// there (the position exactly `distance` downrange, or along the line of sight).
 using DownrangeSink = std::function<void(double distance, const Sample&)>;
 
 // Which solver runs is the problem's (SolverDef::force_numeric); the options say only what to record.

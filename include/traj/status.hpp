@@ -13,6 +13,7 @@ enum class Status {
   non_finite,      // the state became NaN or infinite
   no_liftoff,      // a rocket held on the pad never had thrust above its weight; ends at burnout
   downrange,       // reached the last downrange distance asked for (a range table's --to)
+  target,          // reached the shooter's vertical target plane (TargetDef::distance)
 };
 
 constexpr std::string_view to_string(Status s) {
@@ -25,6 +26,7 @@ constexpr std::string_view to_string(Status s) {
     case Status::non_finite: return "non_finite";
     case Status::no_liftoff: return "no_liftoff";
     case Status::downrange: return "downrange";
+    case Status::target: return "target";
   }
   return "unknown";
 }

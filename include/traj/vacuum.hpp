@@ -4,6 +4,7 @@
 #include <string_view>
 
 #include "traj/problem.hpp"
+#include "traj/range_table.hpp"
 #include "traj/result.hpp"
 #include "traj/solve.hpp"
 
@@ -42,6 +43,7 @@ class VacuumFlight {
 
  private:
   Vec3 r0_, v0_, down_;
+  Sightline los_;  // the rows of a grid along the line of sight
   double g_, m_, end_y_, T_, t_apex_;
   bool reaches_ = true;
 };

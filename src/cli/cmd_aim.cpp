@@ -32,8 +32,11 @@ struct AimCliOptions {
   std::string output;
 };
 
-AimTarget parse_target(const std::string& text, const io::Scenario& s) {
+// The target in SI, and the unit to echo it in: the one its parts were written in when they
+// share one (bare parts take the scenario's), else the scenario's length unit.
+AimTarget parse_target(const std::string& text, const io::Scenario& s, io::GivenQuantity& unit) {
   std::vector<double> v;
+  std::vector<io::GivenQuantity> given;
   std::size_t pos = 0;
   for (;;) {
     const std::size_t c = text.find(',', pos);
@@ -43,11 +46,16 @@ AimTarget parse_target(const std::string& text, const io::Scenario& s) {
                                        io::unit_symbol(io::Dim::length, s.units)));
     }
     // A bare number is in the scenario's length unit; "200 m" or "250 yd" carry their own.
-    v.push_back(io::parse_quantity(part, io::Dim::length, s.units, fmt::format("--target {}", text)));
+    given.push_back(io::parse_given(part, io::Dim::length, s.units, fmt::format("--target {}", text)));
+    v.push_back(given.back().si);
     if (c == std::string::npos) break;
     pos = c + 1;
   }
   if (v.size() > 3) throw io::InputError(fmt::format("--target {}: expected at most X,Y,Z", text));
+  unit = given[0];
+  for (const io::GivenQuantity& g : given) {
+    if (g.unit != unit.unit) unit = io::parse_given("1", io::Dim::length, s.units, "--target");
+  }
   AimTarget t;
   t.x = v[0];
   t.y = v.size() > 1 ? v[1] : s.problem.target.height;
@@ -58,16 +66,33 @@ AimTarget parse_target(const std::string& text, const io::Scenario& s) {
   return t;
 }
 
+int sight_answer(const AimCliOptions& o, const io::Scenario& s, const ZeroSolution& z, double d, const AimOptions& ao,
+                 std::string_view solve, const std::optional<io::GivenQuantity>& given);
+
 // --zero DIST: the elevation whose trajectory crosses the line of sight DIST downrange (traj::aim_zero).
 int zero(const AimCliOptions& o, const io::Scenario& s, const AimOptions& ao) {
-  const double d = io::parse_quantity(o.zero, io::Dim::length, s.units, "--zero");
+  const io::GivenQuantity given = io::parse_given(o.zero, io::Dim::length, s.units, "--zero");
+  const double d = given.si;
   if (!(d > 0.0)) {
     throw io::InputError(
         fmt::format("--zero: must be > 0 {}, got {}", io::unit_symbol(io::Dim::length, s.units), o.zero));
   }
   const ZeroSolution z = aim_zero(s.problem, io::launch_family(s), d, ao);
+  return sight_answer(o, s, z, d, ao, "zero", given);
+}
+
+// Aiming at the scenario's target plane (target.distance): the elevation that strikes it on the
+// line of sight (traj::aim_target).
+int at_target(const AimCliOptions& o, const io::Scenario& s, const AimOptions& ao) {
+  const ZeroSolution z = aim_target(s.problem, io::launch_family(s), ao);
+  return sight_answer(o, s, z, *s.problem.target.distance, ao, "target", std::nullopt);
+}
+
+// The answer of --zero or the target plane: the solution's figures, or why there is none (exit 6).
+int sight_answer(const AimCliOptions& o, const io::Scenario& s, const ZeroSolution& z, double d, const AimOptions& ao,
+                 std::string_view solve, const std::optional<io::GivenQuantity>& given) {
   const std::string why = z.found ? std::string() : io::zero_unreachable_message(s, z, d, ao.miss_tol);
-  io::AimAnswer a{.s = s, .solve = "zero", .status = z.found ? "hit" : "unreachable", .zero = d};
+  io::AimAnswer a{.s = s, .solve = solve, .status = z.found ? "hit" : "unreachable", .zero = given};
   if (z.found) {
     a.zero_solution = &z;
   } else {
@@ -123,13 +148,18 @@ int run(const AimCliOptions& o) {
     if (!o.target.empty()) throw io::InputError("--zero and --target: give one");
     return zero(o, s, ao);
   }
-  if (o.target.empty()) throw io::InputError("aim: give --target X[,Y[,Z]], --max-range or --zero DIST");
-  const AimTarget t = parse_target(o.target, s);
+  if (o.target.empty()) {
+    if (s.problem.target.distance) return at_target(o, s, ao);
+    throw io::InputError("aim: give --target X[,Y[,Z]], --max-range or --zero DIST (or a scenario with target.distance)");
+  }
+  io::GivenQuantity unit;
+  const AimTarget t = parse_target(o.target, s, unit);
   const bool by_speed = o.solve == "speed";
   const LaunchFamily family = io::launch_family(s);
   const AimResult r = by_speed ? aim_speed(s.problem, family, t, ao) : aim_angle(s.problem, family, t, ao);
 
-  io::AimAnswer a{.s = s, .solve = o.solve, .status = r.reachable ? "hit" : "unreachable", .target = t, .result = &r};
+  io::AimAnswer a{
+      .s = s, .solve = o.solve, .status = r.reachable ? "hit" : "unreachable", .target = t, .target_unit = unit, .result = &r};
   if (!r.reachable) a.message = io::aim_unreachable_message(s, t, r, by_speed);
   io::append_aim_json(out, a);
   write_output(o.output, out);
@@ -147,7 +177,8 @@ Action setup_aim(Command& app) {
   auto opt = std::make_shared<AimCliOptions>();
   opt->input.add_options(*sub);
   sub->add_option("--target", opt->target,
-                  "X[,Y[,Z]] in the scenario's length unit: downrange, altitude (default target.height), lateral")
+                  "X[,Y[,Z]] in the scenario's length unit: downrange, altitude (default target.height), lateral "
+                  "(without it, --zero or --max-range: the scenario's target plane, target.distance)")
       ->type_name("X,Y,Z");
   sub->add_option("--solve", opt->solve, "angle (default: low and high arc at the scenario's speed) or speed")
       ->check(one_of({"angle", "speed"}));

@@ -62,6 +62,7 @@ int run_csv(const PlotOptions& o) {
   po.width = o.width;
   po.height = o.height;
   po.equal_scale = o.equal;
+  po.y_down = y == "z";  // seen from above with downrange to the right: +z (right of the line of fire) down the page
   po.title = !o.title.empty() ? o.title : (series.size() == 1 ? series.front().name : stem);
   write_output(o.output, io::write_svg(series, po));
   return kOk;
@@ -130,6 +131,7 @@ int run(const PlotOptions& o) {
   po.width = o.width;
   po.height = o.height;
   po.equal_scale = o.equal;
+  po.y_down = yc.name == "z";  // seen from above with downrange to the right: +z (right of the line of fire) down the page
   if (!o.title.empty()) {
     po.title = o.title;
   } else if (scenarios.size() == 1) {

@@ -45,6 +45,7 @@ int run(const TableOptions& o) {
   RangeTableOptions ro;
   ro.every = every.si;
   const bool explicit_to = !o.to.empty();
+  ro.through_target = explicit_to;  // up to --to the rows decide; without it the target plane ends the table
   if (explicit_to) {
     ro.to = io::parse_table_distance(o.to, s, "--to").si;
     if (ro.to < every.si) {

@@ -243,33 +243,42 @@ std::optional<AimSolution> finish(Problem& p, const AimTarget& t, const Goal& g,
 
 // The row `distance` downrange of candidate `rel` (the bore above a level
 // line of sight), or nothing when the flight ends before it.
-std::optional<RangeRow> zero_row(const Problem& p, LaunchPolar l, double rel, double distance, const Ctx& o) {
+std::optional<RangeRow> zero_row(LaunchPolar l, double rel, double distance, const Ctx& o) {
   l.angle = rel;
-  std::optional<Problem> q = o.make(l, p.target.height);
+  std::optional<Problem> q = o.make(l, std::nullopt);
   if (!q) return std::nullopt;
   q->sight.look_angle = 0.0;
   std::optional<RangeRow> row;
-  range_table(*q, RangeTableOptions{distance, distance}, [&](const RangeRow& r) { row = r; });
+  range_table(*q, RangeTableOptions{distance, distance, true}, [&](const RangeRow& r) { row = r; });
   return row;
 }
 
-}  // namespace
+// The hit on the target plane of candidate `rel` (the bore above the line of
+// sight, tilted by the look angle), or nothing when the flight ends before it.
+std::optional<SightPoint> target_hit(LaunchPolar l, double rel, double look, const Ctx& o) {
+  l.angle = rel + look;
+  if (!(std::fabs(l.angle) <= kPi / 2)) return std::nullopt;
+  std::optional<Problem> q = o.make(l, std::nullopt);
+  if (!q) return std::nullopt;
+  Summary s = solve(*q, SolveOptions{}, nullptr);
+  return s.target;
+}
 
-ZeroSolution aim_zero(const Problem& p, const LaunchFamily& family, double distance, const AimOptions& opt) {
-  const Ctx o(opt, family);
-  const LaunchPolar l = launch_polar(p);
+// The bore's angle above the line of sight whose point `row(rel)` lies on the
+// line (drop 0) `distance` along it: Brent's method on the drop, bracketed
+// from the vacuum estimate; a flight that ends short counts as far below.
+template <class Row>
+ZeroSolution sight_root(const Problem& p, double speed, double distance, double look, Row&& row, const Ctx& o) {
   ZeroSolution z;
   z.miss = kNaN;
-  if (!(distance > 0.0) || !(l.speed > 0.0)) return z;
-  // Drop below the line of sight at `distance`; a flight that ends short counts as far below.
   auto f = [&](double rel) {
-    const auto row = zero_row(p, l, rel, distance, o);
-    return row ? row->drop : distance;
+    const auto r = row(rel);
+    return r ? r->drop : distance;
   };
   const double lim = 89.0 * kDeg;
   // The vacuum estimate: rise the sight height and the fall g D^2 / (2 v^2) over D.
   const double est = std::clamp(
-      std::atan((p.sight.height + p.gravity * distance * distance / (2.0 * l.speed * l.speed)) / distance), -lim, lim);
+      std::atan((p.sight.height + p.gravity * distance * distance / (2.0 * speed * speed)) / distance), -lim, lim);
   double lo = est, hi = est, flo = f(est), fhi = flo;
   double step = std::max(std::fabs(est), 1e-4);
   if (flo > 0.0) {  // below at the estimate: raise until above
@@ -292,14 +301,40 @@ ZeroSolution aim_zero(const Problem& p, const LaunchFamily& family, double dista
     if (flo < 0.0) return z;
   }
   const double rel = brent_root(f, lo, hi, flo, fhi, o.angle_tol);
-  const auto row = zero_row(p, l, rel, distance, o);
-  if (!row) return z;
+  const auto r = row(rel);
+  if (!r) return z;
   z.sight_angle = rel;
-  z.angle = rel + p.sight.look_angle;
-  z.miss = std::fabs(row->drop);
-  z.at_zero = *row;
+  z.angle = rel + look;
+  z.miss = std::fabs(r->drop);
+  z.at_zero = *r;
   z.found = z.miss <= o.miss_tol && std::fabs(z.angle) <= kPi / 2;
   return z;
+}
+
+}  // namespace
+
+ZeroSolution aim_zero(const Problem& p, const LaunchFamily& family, double distance, const AimOptions& opt) {
+  const Ctx o(opt, family);
+  const LaunchPolar l = launch_polar(p);
+  if (!(distance > 0.0) || !(l.speed > 0.0)) {
+    ZeroSolution z;
+    z.miss = kNaN;
+    return z;
+  }
+  return sight_root(p, l.speed, distance, p.sight.look_angle,
+                    [&](double rel) { return zero_row(l, rel, distance, o); }, o);
+}
+
+ZeroSolution aim_target(const Problem& p, const LaunchFamily& family, const AimOptions& opt) {
+  const Ctx o(opt, family);
+  const LaunchPolar l = launch_polar(p);
+  if (!p.target.distance || !(l.speed > 0.0)) {
+    ZeroSolution z;
+    z.miss = kNaN;
+    return z;
+  }
+  const double look = p.sight.look_angle;
+  return sight_root(p, l.speed, *p.target.distance, look, [&](double rel) { return target_hit(l, rel, look, o); }, o);
 }
 
 LaunchPolar launch_polar(const Problem& p) {

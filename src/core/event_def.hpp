@@ -1,7 +1,7 @@
 #pragma once
 // Events as data (after CVODE's root functions): each feature says which
 // events it has, next to its force or definition (flight_events.cpp for
-// the apex, the target plane, the ground and the downrange rows;
+// the apex, the impact plane, the ground, the shooter's target plane and the downrange rows;
 // forces/thrust.cpp for the rocket's; forces/recovery.cpp for the recovery
 // devices' triggers and deployments), and the one event finder
 // (event_finder.hpp) locates them all inside each step on its dense output.
@@ -26,9 +26,10 @@ struct StateLevel {  // x[component] - level: Newton on the dense polynomial (lo
   int component = 0;
   double level = 0.0;
 };
-struct DistanceAlong {  // horizontal distance from `origin` along the horizontal unit `direction`,
-  Vec3 origin;          // minus a level that advances at each occurrence (EventDef::levels):
-  Vec3 direction;       // Newton with the slope, each from the previous occurrence
+struct DistanceAlong {  // distance from `origin` along the unit `direction` (horizontal, or a line of sight),
+  Vec3 origin;          // minus a level that advances at each occurrence (EventDef::levels), or,
+  Vec3 direction;       // without levels, the fixed `level` (a plane: the target's, terminal):
+  double level = 0.0;   // Newton with the slope, each from the previous occurrence
 };
 struct StateFunction {  // any g(x): Brent's method on the dense output
   std::function<double(const StateVec&)> g;

@@ -12,8 +12,9 @@
 //     step for the state levels below (a body that rises and falls within one step);
 //  2. the events whose action deploys a device: a deployment inside the step
 //     ends the step on it (the driver continues from there, cut());
-//  3. the terminal state levels (the target plane, the ground): the first
-//     crossing, in time, then in the order of registration, ends the run;
+//  3. the terminal planes (the impact plane, the ground: state levels; the
+//     shooter's target plane: a distance along a direction, without levels):
+//     the first crossing in time, then in the order of registration, ends the run;
 //  4. the repeating levels (the downrange rows) up to that end; the last one may end the run;
 //  5. when the run goes on, the other events at or before the step's end
 //     (other state levels, the rail exit, fixed times, deployments), in the order of registration;
@@ -67,7 +68,8 @@ class EventFinder {
         split_ = i;
       } else if (std::holds_alternative<DeployDevice>(e.action)) {
         triggers_.push_back(i);
-      } else if (e.terminal && std::holds_alternative<StateLevel>(e.g)) {
+      } else if (e.terminal && (std::holds_alternative<StateLevel>(e.g) ||
+                                (std::holds_alternative<DistanceAlong>(e.g) && !e.levels))) {
         planes_.push_back(i);
       } else if (std::holds_alternative<DistanceAlong>(e.g)) {
         if (rows_ != kNone || !e.levels) throw std::logic_error("EventFinder: one repeating level, with its levels");
@@ -104,7 +106,9 @@ class EventFinder {
     if (held) return std::nullopt;
     for (std::size_t i : planes_) {
       const EventDef& e = defs_[i];
-      const StateLevel& lv = *std::get_if<StateLevel>(&e.g);
+      const StateLevel* level = std::get_if<StateLevel>(&e.g);
+      if (!level) continue;  // a target plane ahead of the launch point (the scenario checks it)
+      const StateLevel& lv = *level;
       if (lv.component >= 3 || x0[lv.component] != lv.level) continue;
       const int rate = lv.component + 3;  // d/dt of a position component: its velocity component
       const double v = x0[rate];
@@ -166,7 +170,7 @@ class EventFinder {
       split = kNever;
     }
     split_t_ = split;
-    // 3. The terminal state levels.
+    // 3. The terminal planes: the earliest crossing of each part (ties: the order of registration).
     double t_hit = 0.0;
     std::size_t hit = kNone;
     {
@@ -177,13 +181,21 @@ class EventFinder {
         if (part == 1 && mid == kNever) break;
         for (std::size_t i : planes_) {
           const EventDef& e = defs_[i];
-          const int c = std::get_if<StateLevel>(&e.g)->component;
-          const double ya = part == 0 ? x0[c] : dense().at(a, c);
-          const double yb = b == t1 ? x1[c] : dense().at(b, c);
-          if (crosses(e, ya, yb)) {
-            t_hit = locate_level(e, dense, a, b);
+          double tc = kNever;
+          if (const auto* lv = std::get_if<StateLevel>(&e.g)) {
+            const int c = lv->component;
+            const double ya = part == 0 ? x0[c] : dense().at(a, c);
+            const double yb = b == t1 ? x1[c] : dense().at(b, c);
+            if (crosses(e, ya, yb)) tc = locate_level(e, dense, a, b);
+          } else {
+            const DistanceAlong& da = *std::get_if<DistanceAlong>(&e.g);
+            const double ga = along_of(da, part == 0 ? x0 : dense().at(a)) - da.level;
+            const double gb = along_of(da, b == t1 ? x1 : dense().at(b)) - da.level;
+            if (crosses_values(e.direction, ga, gb)) tc = locate_along(da, da.level, dense(), a, b, ga, gb);
+          }
+          if (tc != kNever && (hit == kNone || tc < t_hit)) {
+            t_hit = tc;
             hit = i;
-            break;
           }
         }
         a = b;
@@ -208,8 +220,14 @@ class EventFinder {
     if (hit != kNone) {
       const EventDef& e = defs_[hit];
       StateVec xh = t_hit == t1 ? x1 : dense().at(t_hit);
-      const StateLevel& lv = *std::get_if<StateLevel>(&e.g);
-      if (e.snap) xh[lv.component] = lv.level;  // on the plane, without interpolation residue
+      if (e.snap) {  // on the plane, without interpolation residue
+        if (const auto* lv = std::get_if<StateLevel>(&e.g)) {
+          xh[lv->component] = lv->level;
+        } else {
+          const DistanceAlong& da = *std::get_if<DistanceAlong>(&e.g);
+          xh.segment<3>(0) += (da.level - along_of(da, xh)) * da.direction;
+        }
+      }
       occur(hit, Occurrence{t_hit, xh});
       out.ended = e.terminal;
       out.located = true;
@@ -379,28 +397,15 @@ class EventFinder {
                      StateVec* x_last) {
     const EventDef& e = defs_[rows_];
     const DistanceAlong& da = *std::get_if<DistanceAlong>(&e.g);
-    const Vec3& o = da.origin;
-    const Vec3& dir = da.direction;
-    const auto along = [&](const StateVec& x) { return (x[kPosX] - o[kPosX]) * dir.x() + (x[kPosZ] - o[kPosZ]) * dir.z(); };
-    double ta = t0, pa = along(x0);
-    const double pe = along(xe);
+    double ta = t0, pa = along_of(da, x0);
+    const double pe = along_of(da, xe);
     while (level_) {
       const double d = *level_;
       if (!(pe >= d)) return false;
       double t = ta;
-      if (pa < d) {
-        const DenseSegment& seg = dense();
-        const auto g = [&](double tt) {
-          const auto [x, vx] = seg.at_with_slope(tt, 0);
-          if (dir.z() == 0.0) return std::pair<double, double>{(x - o[0]) * dir.x() - d, vx * dir.x()};
-          const auto [z, vz] = seg.at_with_slope(tt, 2);
-          return std::pair<double, double>{(x - o[0]) * dir.x() + (z - o[2]) * dir.z() - d,
-                                           vx * dir.x() + vz * dir.z()};
-        };
-        t = newton_root(g, ta, t_end, pa - d, pe - d, kEventTol);
-      }
+      if (pa < d) t = locate_along(da, d, dense(), ta, t_end, pa - d, pe - d);
       StateVec x = t == t_end ? xe : dense().at(t);
-      if (e.snap) x.segment<3>(0) += (d - along(x)) * dir;  // exactly d along, without interpolation residue
+      if (e.snap) x.segment<3>(0) += (d - along_of(da, x)) * da.direction;  // exactly d along, without interpolation residue
       occur(rows_, Occurrence{t, x, d});
       level_ = e.levels(++row_k_);
       ta = t;
@@ -412,6 +417,39 @@ class EventFinder {
       }
     }
     return false;
+  }
+
+  // The distance of x along a DistanceAlong's direction from its origin (the
+  // vertical term only for a direction that has one: a line of sight).
+  static double along_of(const DistanceAlong& da, const StateVec& x) {
+    const Vec3& o = da.origin;
+    const Vec3& dir = da.direction;
+    double a = (x[kPosX] - o[kPosX]) * dir.x() + (x[kPosZ] - o[kPosZ]) * dir.z();
+    if (dir.y() != 0.0) a += (x[kPosY] - o[kPosY]) * dir.y();
+    return a;
+  }
+
+  // Where the distance along da's direction reaches `level` in [ta, tb] (ga, gb: the
+  // distance less the level at the ends, of opposite signs): Newton with the slope.
+  static double locate_along(const DistanceAlong& da, double level, const DenseSegment& seg, double ta, double tb,
+                             double ga, double gb) {
+    const Vec3& o = da.origin;
+    const Vec3& dir = da.direction;
+    const auto g = [&](double tt) {
+      const auto [x, vx] = seg.at_with_slope(tt, 0);
+      std::pair<double, double> v{(x - o[0]) * dir.x() - level, vx * dir.x()};
+      if (dir.z() != 0.0) {
+        const auto [z, vz] = seg.at_with_slope(tt, 2);
+        v = {(x - o[0]) * dir.x() + (z - o[2]) * dir.z() - level, vx * dir.x() + vz * dir.z()};
+      }
+      if (dir.y() != 0.0) {
+        const auto [y, vy] = seg.at_with_slope(tt, 1);
+        v.first += (y - o[1]) * dir.y();
+        v.second += vy * dir.y();
+      }
+      return v;
+    };
+    return newton_root(g, ta, tb, ga, gb, kEventTol);
   }
 
   void occur(std::size_t i, const Occurrence& o) {

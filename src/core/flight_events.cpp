@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "sample_grid.hpp"
+#include "traj/range_table.hpp"
 
 namespace traj {
 
@@ -14,7 +15,7 @@ constexpr int kVerticalVelocity = 4;  // state component of vy (the level's comp
 
 }  // namespace
 
-std::vector<EventDef> flight_events(const Problem& p) {
+std::vector<EventDef> flight_events(const Problem& p, const Rhs& f) {
   std::vector<EventDef> out;
   EventDef apex;
   apex.name = "apogee";
@@ -26,6 +27,22 @@ std::vector<EventDef> flight_events(const Problem& p) {
     if (!s.apex || position(o.x).y() > position(s.apex->x).y()) s.apex = EventPoint{o.t, o.x};  // the highest of several
   };
   out.push_back(std::move(apex));
+  if (p.target.distance) {
+    // The shooter's vertical target plane, across the azimuth at the line of sight's point
+    // `distance` from the sight; the hit is measured against the line of sight.
+    EventDef plate;
+    plate.name = "target";
+    plate.g = DistanceAlong{p.launch.position, p.launch.downrange(), target_plane_downrange(p)};
+    plate.direction = Crossing::rising;
+    plate.terminal = Status::target;
+    plate.listed = false;  // listed by the run's end, with its status
+    plate.snap = true;
+    plate.record = [&p, &f](Summary& s, const Occurrence& o) {
+      s.target = sight_point(p, sightline(p), o.t, o.x, f.mach(o.x));
+    };
+    out.push_back(std::move(plate));
+  }
+  if (!p.target.ground) return out;
   EventDef target;
   target.name = "impact";
   target.g = StateLevel{kAltitude, p.target.height};
@@ -63,7 +80,12 @@ std::vector<EventDef> downrange_events(const Problem& p, const Rhs& f, const Sta
   }
   EventDef e;
   e.name = "downrange";
-  e.g = DistanceAlong{position(x0), p.launch.downrange()};
+  if (grid.along_sight) {
+    const Sightline los = sightline(p);
+    e.g = DistanceAlong{los.origin, los.along};
+  } else {
+    e.g = DistanceAlong{position(x0), p.launch.downrange()};
+  }
   e.direction = Crossing::rising;
   e.once = false;
   e.listed = false;

@@ -79,9 +79,12 @@ class FlightObserver {
   // After step(): the changes of the flight's mode its events made, for the driver to apply.
   const std::vector<ModeChange>& mode_changes() const { return finder_.mode_changes(); }
 
-  // The run ended at (t, x): on the target plane (impact), on the ground, or for another reason.
+  // The run ended at (t, x): on the impact plane (impact), on the ground, on the target plane, or for another reason.
   void finish(Status why, double t, const StateVec& x) {
-    const char* name = why == Status::impact ? "impact" : why == Status::ground ? "ground" : "";
+    const char* name = why == Status::impact   ? "impact"
+                       : why == Status::ground ? "ground"
+                       : why == Status::target ? "target"
+                                               : "";
     if (t > sampler_.last_time() || sampler_.samples() == 0) sampler_.emit(t, x, name);
     if (*name) s_.events.push_back({name, EventPoint{t, x}});
     for (const std::string* e : finder_.missing(t)) s_.events.push_back({*e, std::nullopt});
@@ -101,7 +104,7 @@ class FlightObserver {
   static std::vector<EventDef> events_of(const Problem& p, const Rhs& f, const StateVec& x0,
                                          const DownrangeGrid& range, const DownrangeSink& rows) {
     const System& sys = f.sys;
-    std::vector<EventDef> defs = flight_events(p);
+    std::vector<EventDef> defs = flight_events(p, f);
     auto add = [&](std::vector<EventDef> more) {
       for (EventDef& e : more) defs.push_back(std::move(e));
     };

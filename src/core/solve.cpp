@@ -106,6 +106,8 @@ std::string_view closed_form_blocker(const Problem& p) {
   if (p.mass_rate) return "mass_rate is on";
   if (p.has_coriolis()) return "the Earth's rotation is on";
   if (!p.recovery.empty()) return "recovery devices are on";
+  if (!p.target.ground) return "the scenario has no ground (a shooter's: target.height gives one)";
+  if (p.target.distance) return "a target plane is set (target.distance)";
   return {};
 }
 

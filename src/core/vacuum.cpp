@@ -1,6 +1,7 @@
 #include "traj/vacuum.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "sample_grid.hpp"
@@ -39,8 +40,8 @@ double descending_root(double vy0, double g, double drop, double disc) {
 }  // namespace
 
 VacuumFlight::VacuumFlight(const Problem& p)
-    : r0_(p.launch.position), v0_(p.launch.velocity), down_(p.launch.downrange()), g_(p.gravity), m_(p.body.mass),
-      end_y_(p.target.height) {
+    : r0_(p.launch.position), v0_(p.launch.velocity), down_(p.launch.downrange()), los_(sightline(p)), g_(p.gravity),
+      m_(p.body.mass), end_y_(p.target.height) {
   const double vy0 = v0_.y();
   t_apex_ = vy0 > 0.0 ? vy0 / g_ : 0.0;
   const double drop = r0_.y() - p.target.height;  // how far the target lies below launch
@@ -80,18 +81,30 @@ double VacuumFlight::range() const {
 Summary VacuumFlight::run(double interval, const SampleSink& sink, const DownrangeGrid& grid,
                           const DownrangeSink& rows) const {
   // Downrange rows: the horizontal motion is uniform, so row k is at t = d_k / (v0 . downrange).
+  // Along a line of sight a (from its origin o): c + b t - q t^2 = d_k, c = (r0 - o).a, b = v0.a,
+  // q = g a_y / 2, whose first root is 2 (d_k - c) / (b + sqrt(b^2 - 4 q (d_k - c))).
   double t_end = T_;
   bool ended_downrange = false;
-  const double along = v0_.dot(down_);
+  const Vec3 o = grid.along_sight ? los_.origin : r0_;
+  const Vec3 a = grid.along_sight ? los_.along : down_;
+  const double c = grid.along_sight ? (r0_ - o).dot(a) : 0.0;
+  const double along = v0_.dot(a);
+  const double q = 0.5 * g_ * a.y();
+  const auto row_time = [&](double d) {
+    if (q == 0.0) return (d - c) / along;
+    const double disc = along * along - 4.0 * q * (d - c);
+    if (!(disc >= 0.0)) return std::numeric_limits<double>::infinity();  // the flight turns back first
+    return 2.0 * (d - c) / (along + std::sqrt(disc));
+  };
   if (rows && grid.every > 0.0 && along > 0.0) {
     const SampleGrid distances(grid.every);
     for (long k = 1;; ++k) {
       const double d = distances.time(k);
       if (!(d <= grid.to)) break;
-      const double t = d / along;
-      if (!(t <= T_)) break;
+      const double t = row_time(d);
+      if (!(t >= 0.0 && t <= T_)) break;
       StateVec x = state(t);
-      x.segment<3>(0) += (d - (position(t) - r0_).dot(down_)) * down_;  // exactly d downrange
+      x.segment<3>(0) += (d - (position(t) - o).dot(a)) * a;  // exactly d along
       rows(d, Sample{t, x, {}, {}});
       if (!(distances.time(k + 1) <= grid.to) && std::isfinite(grid.to)) {
         t_end = t;

@@ -86,12 +86,17 @@ FieldValue of_max_range(const AimAnswer& a) {
 }
 
 const AimTarget& target_of(const AimAnswer& a) { return *a.target; }
+// In the unit --target was written in.
+double echo(const AimAnswer& a, double m) { return m / a.target_unit.per_unit; }
 constexpr Field<AimAnswer> kTarget[] = {
-    {.name = "x", .dim = Dim::length, .get = [](const AimAnswer& a) -> FieldValue { return target_of(a).x; }},
-    {.name = "y", .dim = Dim::length, .get = [](const AimAnswer& a) -> FieldValue { return target_of(a).y; }},
+    {.name = "x", .get = [](const AimAnswer& a) -> FieldValue { return echo(a, target_of(a).x); }},
+    {.name = "y", .get = [](const AimAnswer& a) -> FieldValue { return echo(a, target_of(a).y); }},
     {.name = "z",
-     .dim = Dim::length,
-     .get = [](const AimAnswer& a) { return detail::or_omitted(target_of(a).z); }},
+     .get = [](const AimAnswer& a) -> FieldValue {
+       if (!target_of(a).z) return Omitted{};
+       return echo(a, *target_of(a).z);
+     }},
+    {.name = "unit", .get = [](const AimAnswer& a) -> FieldValue { return std::string_view(a.target_unit.unit); }},
 };
 
 // The zero's figures, when one was found.
@@ -103,6 +108,12 @@ FieldValue sight_angle_deg(const ZeroSolution& z, const AimAnswer&) { return z.s
 FieldValue sight_angle_moa(const ZeroSolution& z, const AimAnswer&) { return z.sight_angle * kDeg * 60.0; }
 FieldValue look_angle_deg(const ZeroSolution&, const AimAnswer& a) { return a.s.problem.sight.look_angle * kDeg; }
 FieldValue zero_miss(const ZeroSolution& z, const AimAnswer&) { return z.miss; }
+// Aiming at the target plane: the change from the scenario's own elevation (+ up), to dial.
+template <double PerRad>
+FieldValue correction(const ZeroSolution& z, const AimAnswer& a) {
+  if (a.solve != "target") return Omitted{};
+  return (z.angle - launch_polar(a.s.problem).angle) * PerRad;
+}
 FieldValue zero_time(const ZeroSolution& z, const AimAnswer&) { return z.at_zero.t; }
 FieldValue max_range_distance(const AimAnswer& a) { return a.max_range->range; }
 // The angle of the answer: the zero's or the maximum range's elevation.
@@ -126,7 +137,22 @@ constexpr Field<AimAnswer> kAim[] = {
        if (a.solve.empty()) return Omitted{};
        return a.solve;
      }},
-    {.name = "zero", .dim = Dim::length, .get = [](const AimAnswer& a) { return detail::or_omitted(a.zero); }},
+    {.name = "zero",
+     .get = [](const AimAnswer& a) -> FieldValue {
+       if (!a.zero) return Omitted{};
+       return a.zero->echo();
+     }},
+    {.name = "zero_unit",
+     .get = [](const AimAnswer& a) -> FieldValue {
+       if (!a.zero) return Omitted{};
+       return std::string_view(a.zero->unit);
+     }},
+    {.name = "target_distance",
+     .dim = Dim::length,
+     .get = [](const AimAnswer& a) -> FieldValue {
+       if (a.solve != "target") return Omitted{};
+       return *a.s.problem.target.distance;
+     }},
     {.name = "target",
      .get = [](const AimAnswer& a) -> FieldValue {
        if (!a.target) return Omitted{};
@@ -143,6 +169,8 @@ constexpr Field<AimAnswer> kAim[] = {
     {.name = "sight_angle_deg", .get = of_zero<sight_angle_deg>, .unit = "deg"},
     {.name = "sight_angle_moa", .get = of_zero<sight_angle_moa>, .unit = "MOA"},
     {.name = "look_angle_deg", .get = of_zero<look_angle_deg>, .unit = "deg"},
+    {.name = "correction_moa", .get = of_zero<correction<180.0 * 60.0 / std::numbers::pi>>, .unit = "MOA"},
+    {.name = "correction_mil", .get = of_zero<correction<1000.0>>, .unit = "mil"},
     {.name = "miss", .dim = Dim::length, .get = of_zero<zero_miss>},
     {.name = "time", .dim = Dim::time, .get = of_zero<zero_time>},
     {.name = "range", .dim = Dim::length, .get = of_max_range<max_range_distance>},

@@ -49,6 +49,7 @@ struct Field {
   // for --header-units and the range table's "columns" object.
   std::string_view unit = {};
   std::string_view (*unit_of)(const R&) = nullptr;  // the same, when the unit depends on the record
+  std::string_view (*unit_in)(UnitSystem) = nullptr;  // the same, when it depends on the unit system only ("in" or "cm")
   std::span<const Field> group = {};  // a group: these fields, when `get` gives true
   // A list (JSON only): writes the array's value; left out when `get` (if any) gives Omitted.
   void (*list)(JsonWriter&, const R&) = nullptr;
@@ -63,6 +64,7 @@ struct Field {
 // record-dependent units (unit_of); without it those are "".
 template <class R>
 std::string_view field_unit(const Field<R>& f, UnitSystem u, const R* r) {
+  if (f.unit_in) return f.unit_in(u);
   if (f.unit_of) return r ? f.unit_of(*r) : std::string_view();
   if (!f.unit.empty()) return f.unit;
   return f.dim == Dim::none ? std::string_view() : unit_symbol(f.dim, u);

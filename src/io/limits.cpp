@@ -36,6 +36,11 @@ std::optional<std::string> incomplete_reason(const Scenario& s, const Summary& s
   switch (sum.status) {
     case Status::max_time:
       if (s.explicit_max_time) return std::nullopt;
+      if (!s.problem.target.ground) {
+        return fmt::format("stopped at the default solver.max_time {:g} s: a shooter's scenario has no ground (give "
+                           "target.distance for a target plane, or target.height for a ground)",
+                           solver.max_time);
+      }
       return fmt::format("stopped at the default solver.max_time {:g} s before reaching the ground (set solver.max_time "
                          "to fly longer)",
                          solver.max_time);

@@ -149,7 +149,7 @@ void Varier::apply(const std::vector<double>& values, Scenario& out) const {
 
 LaunchFamily launch_family(const Scenario& s) {
   std::shared_ptr<const detail::ScenarioValues> base = s.values;
-  return [base](const LaunchPolar& l, double target_height) -> std::optional<Problem> {
+  return [base](const LaunchPolar& l, std::optional<double> target_height) -> std::optional<Problem> {
     detail::ScenarioValues v = *base;
     v.launch.present = true;
     v.launch.velocity.reset();
@@ -157,8 +157,10 @@ LaunchFamily launch_family(const Scenario& s) {
     v.launch.speed = l.speed;
     v.launch.angle = l.angle;
     v.launch.azimuth = l.azimuth;
-    v.target_present = true;
-    v.target_height = target_height;
+    if (target_height) {  // the impact plane there (a ground, for a shooter's scenario too)
+      v.target_present = true;
+      v.target_height = *target_height;
+    }
     v.declared_case.reset();
     try {
       return detail::derive(v).problem;

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "fields.hpp"
+#include "sight_fields.hpp"
 #include "scenario_detail.hpp"
 #include "traj/io/error.hpp"
 #include "traj/io/writers.hpp"
@@ -37,6 +38,12 @@ FieldValue figure(const SampleView& v) {
   if (!v.r.status) return Omitted{};
   return v.r.*M;
 }
+// A figure of the hit on the target plane: left out also without a target plane.
+template <double SampleRecord::*M>
+FieldValue target_figure(const SampleView& v) {
+  if (!v.r.status || !v.r.has_target) return Omitted{};
+  return v.r.*M;
+}
 
 // The figures, in their order in the record (and the names --merge reads back).
 constexpr Field<SampleView> kSample[] = {
@@ -56,6 +63,12 @@ constexpr Field<SampleView> kSample[] = {
     {.name = "impact_speed", .get = figure<&SampleRecord::impact_speed>},
     {.name = "impact_x", .get = figure<&SampleRecord::impact_x>},
     {.name = "impact_z", .get = figure<&SampleRecord::impact_z>},
+    {.name = "target_time", .get = target_figure<&SampleRecord::target_time>},
+    {.name = "target_speed", .get = target_figure<&SampleRecord::target_speed>},
+    {.name = "target_drop", .get = target_figure<&SampleRecord::target_drop>},
+    {.name = "target_windage", .get = target_figure<&SampleRecord::target_windage>},
+    {.name = "target_drop_moa", .get = target_figure<&SampleRecord::target_drop_moa>},
+    {.name = "target_windage_moa", .get = target_figure<&SampleRecord::target_windage_moa>},
     {.name = "error",
      .get = [](const SampleView& v) -> FieldValue {
        if (v.r.status) return Omitted{};
@@ -74,11 +87,18 @@ constexpr std::array kFigures{
     Figure{"impact_speed", &SampleRecord::impact_speed}, Figure{"impact_x", &SampleRecord::impact_x},
     Figure{"impact_z", &SampleRecord::impact_z},
 };
+// Those of the target plane: in a record of a scenario with one (all of them, or none).
+constexpr std::array kTargetFigures{
+    Figure{"target_time", &SampleRecord::target_time},       Figure{"target_speed", &SampleRecord::target_speed},
+    Figure{"target_drop", &SampleRecord::target_drop},       Figure{"target_windage", &SampleRecord::target_windage},
+    Figure{"target_drop_moa", &SampleRecord::target_drop_moa},
+    Figure{"target_windage_moa", &SampleRecord::target_windage_moa},
+};
 
 // Every status a run can end with, for reading a record back.
 constexpr std::array kStatuses{Status::impact,         Status::ground,     Status::max_time,
                                Status::max_steps,      Status::step_underflow, Status::non_finite,
-                               Status::no_liftoff,     Status::downrange};
+                               Status::no_liftoff,     Status::downrange,      Status::target};
 
 }  // namespace
 
@@ -95,6 +115,18 @@ void set_sample_result(SampleRecord& r, const Scenario& s, const Summary& sum) {
     r.impact_speed = from_si(speed_of(sum.impact->x), Dim::speed, s.units);
     r.impact_x = len(off.x());
     r.impact_z = len(off.z());
+  }
+  r.has_target = s.problem.target.distance.has_value();
+  r.target_time = r.target_speed = r.target_drop = r.target_windage = kUndefined;
+  r.target_drop_moa = r.target_windage_moa = kUndefined;
+  if (sum.target) {  // only a sample that reached the target plane has its figures
+    const SightPoint& t = *sum.target;
+    r.target_time = t.t;
+    r.target_speed = from_si(t.speed, Dim::speed, s.units);
+    r.target_drop = detail::in_small(t.drop, s.units);
+    r.target_windage = detail::in_small(t.windage, s.units);
+    r.target_drop_moa = t.drop_angle * detail::kMoaPerRad;
+    r.target_windage_moa = t.windage_angle * detail::kMoaPerRad;
   }
 }
 
@@ -145,16 +177,21 @@ SampleRecord parse_sample_json(std::string_view line, const std::string& where) 
   for (Status k : kStatuses)
     if (to_string(k) == status) r.status = k;
   if (!r.status) throw InputError(fmt::format("{}: status: unknown \"{}\"", where, one_line(status)));
-  for (const Figure& f : kFigures) {
+  r.has_target = find(kTargetFigures[0].name) != nullptr;
+  const auto read = [&](const Figure& f) {
     const json* v = find(f.name);
     if (!v && f.name == "lateral") v = find("drift");  // written before the rename
     if (!v) throw InputError(fmt::format("{}: {}: required in a sample record", where, f.name));
     if (v->is_null()) {  // absent: no impact (or no apex)
       r.*f.member = std::numeric_limits<double>::quiet_NaN();
-      continue;
+      return;
     }
     if (!v->is_number()) throw InputError(fmt::format("{}: {}: expected a number or null", where, f.name));
     r.*f.member = v->get<double>();
+  };
+  for (const Figure& f : kFigures) read(f);
+  if (r.has_target) {
+    for (const Figure& f : kTargetFigures) read(f);
   }
   return r;
 }
@@ -169,6 +206,11 @@ struct StatisticsRecord {
   Spread range, lateral, apex, tof, speed;
   long dispersion_count;
   Ellipse e;
+  bool has_target;
+  std::uint64_t on_target;
+  Spread target_time, target_speed, target_drop, target_windage, target_drop_moa, target_windage_moa;
+  long target_count;
+  Ellipse te;  // of (windage, drop) on the target plane
 };
 
 // {count, mean, stddev, min, p05, p50, p95, max} of one figure.
@@ -204,7 +246,30 @@ constexpr Field<StatisticsRecord> kDispersion[] = {
     {.name = "minor_95", .get = [](const StatisticsRecord& r) -> FieldValue { return kEllipse95 * r.e.minor; }},
 };
 
+// The hits on the target plane: the ellipse of (windage, drop), in in (English) or cm (SI).
+template <double Ellipse::*M>
+FieldValue target_ellipse(const StatisticsRecord& r) {
+  return r.te.*M;
+}
+constexpr Field<StatisticsRecord> kTargetDispersion[] = {
+    {.name = "count", .get = [](const StatisticsRecord& r) { return detail::integer(r.target_count); }},
+    {.name = "mean_windage", .get = target_ellipse<&Ellipse::mean_a>},
+    {.name = "mean_drop", .get = target_ellipse<&Ellipse::mean_b>},
+    {.name = "cov_windage", .get = target_ellipse<&Ellipse::cov_aa>},
+    {.name = "cov_drop", .get = target_ellipse<&Ellipse::cov_bb>},
+    {.name = "cov_windage_drop", .get = target_ellipse<&Ellipse::cov_ab>},
+    {.name = "major", .get = target_ellipse<&Ellipse::major>},
+    {.name = "minor", .get = target_ellipse<&Ellipse::minor>},
+    {.name = "angle_deg", .get = [](const StatisticsRecord& r) -> FieldValue { return r.te.angle * 180.0 / std::numbers::pi; }},
+    {.name = "major_95", .get = [](const StatisticsRecord& r) -> FieldValue { return kEllipse95 * r.te.major; }},
+    {.name = "minor_95", .get = [](const StatisticsRecord& r) -> FieldValue { return kEllipse95 * r.te.minor; }},
+};
+
 FieldValue present(const StatisticsRecord&) { return true; }
+FieldValue with_target(const StatisticsRecord& r) {
+  if (!r.has_target) return Omitted{};
+  return true;
+}
 template <class T>
 FieldValue if_given(const std::optional<T>& v) {
   if (!v) return Omitted{};
@@ -232,6 +297,19 @@ constexpr Field<StatisticsRecord> kStatistics[] = {
     {.name = "time_of_flight", .get = present, .group = kSpread<&StatisticsRecord::tof>},
     {.name = "impact_speed", .get = present, .group = kSpread<&StatisticsRecord::speed>},
     {.name = "dispersion", .get = present, .group = kDispersion},
+    // A target plane (target.distance): the hits on it.
+    {.name = "on_target",
+     .get = [](const StatisticsRecord& r) -> FieldValue {
+       if (!r.has_target) return Omitted{};
+       return r.on_target;
+     }},
+    {.name = "target_time", .get = with_target, .group = kSpread<&StatisticsRecord::target_time>},
+    {.name = "target_speed", .get = with_target, .group = kSpread<&StatisticsRecord::target_speed>},
+    {.name = "target_drop", .get = with_target, .group = kSpread<&StatisticsRecord::target_drop>},
+    {.name = "target_windage", .get = with_target, .group = kSpread<&StatisticsRecord::target_windage>},
+    {.name = "target_drop_moa", .get = with_target, .group = kSpread<&StatisticsRecord::target_drop_moa>},
+    {.name = "target_windage_moa", .get = with_target, .group = kSpread<&StatisticsRecord::target_windage_moa>},
+    {.name = "target_dispersion", .get = with_target, .group = kTargetDispersion},
 };
 
 }  // namespace
@@ -247,15 +325,29 @@ void SampleStatistics::add(const SampleRecord& r) {
     ++failed_;
     return;
   }
+  // Absent values (NaN: no apex for a shot that never rises) are left out of their statistic.
+  const auto put = [](SpreadAccumulator& a, double v) {
+    if (std::isfinite(v)) a.add(v);
+  };
+  has_target_ = has_target_ || r.has_target;
+  if (*r.status == Status::target) {
+    ++targets_;
+    put(target_time_, r.target_time);
+    put(target_speed_, r.target_speed);
+    put(target_drop_, r.target_drop);
+    put(target_windage_, r.target_windage);
+    put(target_drop_moa_, r.target_drop_moa);
+    put(target_windage_moa_, r.target_windage_moa);
+    if (std::isfinite(r.target_windage) && std::isfinite(r.target_drop)) {
+      target_dispersion_.add(r.target_windage, r.target_drop);
+    }
+    return;
+  }
   if (*r.status != Status::impact) {
     ++other_;
     return;
   }
   ++impacts_;
-  // Absent values (NaN: no apex for a shot that never rises) are left out of their statistic.
-  const auto put = [](SpreadAccumulator& a, double v) {
-    if (std::isfinite(v)) a.add(v);
-  };
   put(range_, r.range);
   put(lateral_, r.lateral);
   put(apex_, r.apex);
@@ -265,9 +357,28 @@ void SampleStatistics::add(const SampleRecord& r) {
 }
 
 void SampleStatistics::append_json(std::string& out, const Head& head) {
-  const StatisticsRecord rec{head,           samples_,          impacts_,       other_,
-                             failed_,        range_.result(),   lateral_.result(), apex_.result(),
-                             tof_.result(),  speed_.result(),   dispersion_.count(), dispersion_.ellipse()};
+  const StatisticsRecord rec{head,
+                             samples_,
+                             impacts_,
+                             other_,
+                             failed_,
+                             range_.result(),
+                             lateral_.result(),
+                             apex_.result(),
+                             tof_.result(),
+                             speed_.result(),
+                             dispersion_.count(),
+                             dispersion_.ellipse(),
+                             has_target_,
+                             targets_,
+                             target_time_.result(),
+                             target_speed_.result(),
+                             target_drop_.result(),
+                             target_windage_.result(),
+                             target_drop_moa_.result(),
+                             target_windage_moa_.result(),
+                             target_dispersion_.count(),
+                             target_dispersion_.ellipse()};
   JsonWriter j(out);
   detail::write_json_object<StatisticsRecord>(j, kStatistics, rec, head.units);
   out += '\n';

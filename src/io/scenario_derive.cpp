@@ -19,6 +19,7 @@
 #include "traj/io/limits.hpp"
 #include "traj/io/tables.hpp"
 #include "traj/flight_time.hpp"
+#include "traj/range_table.hpp"
 #include "traj/solve.hpp"
 #include "traj/spin_drift.hpp"
 #include "traj/vacuum.hpp"
@@ -436,6 +437,25 @@ void derive_solver(const Checker& c, const SolverValues& v, Problem& p) {
   s.force_numeric = v.numeric.value_or(s.force_numeric);
 }
 
+// The shooter's frames: a scenario with a sight (launch.zero or
+// launch.sight_height written) or a target plane (target.distance) has no
+// ground unless target.height is written; its run ends on the target plane,
+// a range table's last row, or solver.max_time. Any other scenario has the
+// impact plane at target.height (0: the ground).
+void derive_target_plane(const Checker& c, const ScenarioValues& v, Problem& p) {
+  const bool shooter = v.launch.zero || v.launch.sight_height || v.target_distance;
+  p.target.ground = !shooter || v.target_height.has_value();
+  if (!v.target_distance) return;
+  c.positive("target.distance", *v.target_distance, Dim::length);
+  p.target.distance = *v.target_distance;
+  const double ahead = target_plane_downrange(p);
+  if (!(ahead > 0.0)) {
+    c.fail("target.distance", fmt::format("the target plane {} along the line of sight lies {} downrange of the "
+                                          "launch point, not ahead of it (look angle and sight height)",
+                                          c.show(*v.target_distance, Dim::length), c.show(ahead, Dim::length)));
+  }
+}
+
 std::optional<LaunchCase> declared_case(const Checker& c, const std::optional<std::string>& name) {
   if (!name) return std::nullopt;
   for (LaunchCase lc : {LaunchCase::same_level, LaunchCase::target_higher, LaunchCase::target_lower, LaunchCase::dropped})
@@ -494,6 +514,7 @@ Scenario derive(const ScenarioValues& v) {
   s.index = v.index;
   s.name = v.name.value_or(fmt::format("scenario{}", v.index + 1));
   Problem& p = s.problem;
+  s.has_mass = v.body.mass || v.body.weight || v.rocket.initial_mass;
   p.gravity = or_default(v.gravity, key("gravity"), v.units);
   c.positive("gravity", p.gravity, Dim::acceleration);
   if (v.drag.present) p.drag = derive_drag(c, v.drag);
@@ -511,6 +532,7 @@ Scenario derive(const ScenarioValues& v) {
     p.target.height = or_default(v.target_height, key("target.height"));
     c.non_negative("target.height", p.target.height, Dim::length);
   }
+  derive_target_plane(c, v, p);
   derive_rocket(c, v, p);
   derive_mass_rate(c, v, p);
   derive_recovery(c, v, s);

@@ -80,7 +80,7 @@ inline constexpr ScenarioKey kRoot[] = {
      "Acceleration of gravity, along -y.", AT(gravity), default_by_units(9.8, 32.2)},
     {"body", K::object, Dim::none, {}, O::body, "", "The projectile: mass, size, rifling twist.", AT(body.present)},
     {"launch", K::object, Dim::none, {}, O::launch, "", "Launch point, speed and direction; sight line and zero.", AT(launch.present)},
-    {"target", K::object, Dim::none, {}, O::target, "", "The flat impact plane.", AT(target_present)},
+    {"target", K::object, Dim::none, {}, O::target, "", "The flat impact plane, and a shooter's target.", AT(target_present)},
     {"drag", K::object, Dim::none, {}, O::drag, "none (vacuum)",
      "Air drag: exactly one of linear, cd, cd_table, model.", AT(drag.present)},
     {"atmosphere", K::object, Dim::none, {}, O::atmosphere, "", "The air: density, viscosity, temperature, ISA.", AT(atmosphere.present)},
@@ -123,7 +123,10 @@ inline constexpr ScenarioKey kLaunch[] = {
 };
 
 inline constexpr ScenarioKey kTarget[] = {
-    {"height", K::quantity, Dim::length, {}, O::count_, "0", "Altitude of the flat impact plane (>= 0).", AT(target_height), default_number(0.0)},
+    {"height", K::quantity, Dim::length, {}, O::count_, "0 (none for a shooter's scenario)",
+     "Altitude of the flat impact plane (>= 0); a shooter's scenario has one only when given.", AT(target_height), default_number(0.0)},
+    {"distance", K::quantity, Dim::length, {}, O::count_, "none",
+     "A vertical target plane this far along the line of sight (the slant range); the run ends on it.", AT(target_distance)},
 };
 
 inline constexpr ScenarioKey kDrag[] = {
@@ -297,7 +300,7 @@ inline constexpr ScenarioObject kObjects[] = {
     {O::root, "", "One scenario.", kRoot, kRootNames},
     {O::body, "body", "The projectile.", kBody, kBodyNames},
     {O::launch, "launch", "The launch.", kLaunch, kLaunchNames},
-    {O::target, "target", "The impact plane.", kTarget, kTargetNames},
+    {O::target, "target", "The impact plane and the target plane.", kTarget, kTargetNames},
     {O::drag, "drag", "Air drag: exactly one of linear, cd, cd_table, model.", kDrag, kDragNames},
     {O::atmosphere, "atmosphere", "The air.", kAtmosphere, kAtmosphereNames},
     {O::wind, "wind", "Wind: velocity or speed/from, and layers or segments.", kWind, kWindNames},

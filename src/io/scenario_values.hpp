@@ -192,6 +192,7 @@ struct ScenarioValues {
   BodyValues body;
   LaunchValues launch;
   OptD target_height;  // m
+  OptD target_distance;  // m, slant range of the vertical target plane along the line of sight
   bool target_present = false;
   DragValues drag;
   AtmosphereValues atmosphere;

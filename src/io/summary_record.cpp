@@ -5,6 +5,7 @@
 #include "fields.hpp"
 #include "point_fields.hpp"
 #include "records.hpp"
+#include "sight_fields.hpp"
 #include "traj/io/writers.hpp"
 
 namespace traj::io {
@@ -127,6 +128,23 @@ constexpr Field<SpentRecord> kSpent[] = {
      .group = kLanding},
 };
 
+// The hit on the shooter's target plane: where (its range along the line of
+// sight, its position), and its figures against the line of sight (sight_fields.hpp).
+const SightPoint& target_of(const SummaryRecord& r) { return *r.sum.target; }
+UnitSystem units_of(const SummaryRecord& r) { return r.s.units; }
+bool mass_of(const SummaryRecord& r) { return r.s.has_mass; }
+constexpr auto kTargetSight = detail::sight_fields<SummaryRecord, target_of, units_of, mass_of>();
+constexpr SummaryField kTarget[] = {
+    {.name = "time", .dim = Dim::time, .get = [](const SummaryRecord& r) -> FieldValue { return target_of(r).t; }},
+    {.name = "distance", .dim = Dim::length, .get = [](const SummaryRecord& r) -> FieldValue { return target_of(r).distance; }},
+    {.name = "x", .dim = Dim::length, .get = [](const SummaryRecord& r) -> FieldValue { return target_of(r).x[kPosX]; }},
+    {.name = "y", .dim = Dim::length, .get = [](const SummaryRecord& r) -> FieldValue { return target_of(r).x[kPosY]; }},
+    {.name = "z", .dim = Dim::length, .get = [](const SummaryRecord& r) -> FieldValue { return target_of(r).x[kPosZ]; }},
+    {.name = "speed", .dim = Dim::speed, .get = [](const SummaryRecord& r) -> FieldValue { return target_of(r).speed; }},
+    kTargetSight[0], kTargetSight[1], kTargetSight[2], kTargetSight[3], kTargetSight[4],
+    kTargetSight[5], kTargetSight[6], kTargetSight[7], kTargetSight[8],
+};
+
 bool has_rocket(const SummaryRecord& r) { return r.sum.rocket.has_value(); }
 bool several_stages(const SummaryRecord& r) { return has_rocket(r) && r.sum.rocket->stages.size() > 1; }
 
@@ -143,6 +161,13 @@ constexpr SummaryField kSummary[] = {
     {.name = "impact",
      .get = [](const SummaryRecord& r) { return there(r.sum.impact.has_value(), nullptr); },
      .group = detail::kImpactFields<SummaryRecord, impact_of>},
+    // The shooter's target plane (target.distance): left out without one, null when not reached.
+    {.name = "target",
+     .get = [](const SummaryRecord& r) -> FieldValue {
+       if (!r.s.problem.target.distance) return Omitted{};
+       return there(r.sum.target.has_value(), nullptr);
+     },
+     .group = kTarget},
     // The state where the run ended, always there.
     {.name = "final", .get = [](const SummaryRecord&) -> FieldValue { return true; }, .group = kFinal},
     {.name = "max_speed", .dim = Dim::speed, .get = [](const SummaryRecord& r) -> FieldValue { return r.sum.max_speed; }},
@@ -160,7 +185,13 @@ constexpr SummaryField kSummary[] = {
     {.name = "max_mach", .get = [](const SummaryRecord& r) { return or_omitted(r.sum.max_mach); }},
     // body.twist (and drag).
     {.name = "stability_factor", .get = [](const SummaryRecord& r) { return or_omitted(r.sum.stability_factor); }},
-    {.name = "spin_drift", .dim = Dim::length, .get = [](const SummaryRecord& r) { return or_omitted(r.sum.spin_drift); }},
+    // In the unit of the range table's spin_drift (in or cm), as the target's.
+    {.name = "spin_drift",
+     .get = [](const SummaryRecord& r) -> FieldValue {
+       if (!r.sum.spin_drift) return Omitted{};
+       return detail::in_small(*r.sum.spin_drift, r.s.units);
+     },
+     .unit_in = detail::small_length},
     // Spin: the lift model, S at launch, and which model's C_D is in use when it replaces drag.cd.
     {.name = "spin_model",
      .get = [](const SummaryRecord& r) -> FieldValue {

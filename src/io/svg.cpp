@@ -228,12 +228,13 @@ std::string write_svg(const std::vector<PlotSeries>& series, const PlotOptions& 
 
   Scale sx{nice_ticks(xmin, xmax, 8), f.left + kPad, f.left + f.width - kPad};
   Scale sy{nice_ticks(ymin, ymax, 6), f.top + f.height - kPad, f.top + kPad};
+  if (opt.y_down) std::swap(sy.p0, sy.p1);  // the lowest value at the top
   if (opt.equal_scale) {
     // One data unit per the same number of pixels: widen the tighter axis.
     const double ux = (sx.ticks.hi - sx.ticks.lo) / (sx.p1 - sx.p0);
-    const double uy = (sy.ticks.hi - sy.ticks.lo) / (sy.p0 - sy.p1);
+    const double uy = (sy.ticks.hi - sy.ticks.lo) / std::fabs(sy.p0 - sy.p1);
     if (ux > uy) {
-      widen(sy.ticks, ux * (sy.p0 - sy.p1), 6);
+      widen(sy.ticks, ux * std::fabs(sy.p0 - sy.p1), 6);
     } else {
       widen(sx.ticks, uy * (sx.p1 - sx.p0), 8);
     }

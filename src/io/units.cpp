@@ -225,4 +225,18 @@ double parse_quantity(std::string_view text, Dim d, UnitSystem system, std::stri
                                unit_symbol(d, UnitSystem::si), unit_symbol(d, UnitSystem::english)));
 }
 
+GivenQuantity parse_given(std::string_view text, Dim d, UnitSystem u, std::string_view path) {
+  GivenQuantity g;
+  g.si = parse_quantity(text, d, u, path);
+  const std::optional<QuantityText> q = split_quantity(text);
+  if (q && !q->unit.empty()) {
+    g.unit = std::string(q->unit);
+    g.per_unit = parse_quantity(fmt::format("1 {}", q->unit), d, u, path);
+  } else {
+    g.unit = std::string(unit_symbol(d, u));
+    g.per_unit = system_factor(d, u);
+  }
+  return g;
+}
+
 }  // namespace traj::io

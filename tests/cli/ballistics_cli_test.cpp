@@ -124,10 +124,13 @@ TEST(BallisticsCliTest, ShippedRifleScenarios) {
     const RunResult r = run_traj({"summary", source_path(f)});
     ASSERT_EQ(r.rc, 0) << f << r.err;
     EXPECT_TRUE(r.err.empty()) << r.err;
-    EXPECT_NE(r.out.find("\"status\":\"impact\""), std::string::npos) << r.out;
+    // On the target plane at 1000 yd: the shipped rifles have a target and no ground.
+    EXPECT_NE(r.out.find("\"status\":\"target\""), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"impact\":null"), std::string::npos) << r.out;
     EXPECT_GT(field(r.out, "max_mach"), 2.3) << f;  // supersonic at the muzzle
-    const double impact_speed = field(r.out.substr(r.out.find("\"impact\":")), "speed");  // ft/s
-    EXPECT_LT(impact_speed * 0.3048 / kC15, 1.0) << f;  // subsonic by the end of a 1400 yd flight
+    const std::string target = r.out.substr(r.out.find("\"target\":{"));
+    EXPECT_NEAR(field(target, "distance"), 3000.0, 1e-9) << f;  // ft
+    EXPECT_LT(field(target, "speed") * 0.3048 / kC15, 1.3) << f;  // below Mach 1.3 at 1000 yd
   }
 }
 

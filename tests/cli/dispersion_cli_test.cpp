@@ -165,8 +165,8 @@ TEST(CdScaleTest, ScalesTheCdOfEveryModel) {
   const std::string rifle = source_path("scenarios/rifle_308_g1.json");
   const json g = summary({rifle, "--set", "drag.cd_scale=1.25"});
   const json h = summary({rifle, "--set", "drag.bc=0.3696"});
-  EXPECT_LE(rel(g["range"], h["range"]), kSameFlight);
-  EXPECT_LE(rel(g["impact"]["speed"], h["impact"]["speed"]), kSameFlight);
+  EXPECT_LE(rel(g["target"]["drop"], h["target"]["drop"]), kSameFlight);  // on the target plane at 1000 yd
+  EXPECT_LE(rel(g["target"]["speed"], h["target"]["speed"]), kSameFlight);
   // A C_D(Mach) table: x 1.2 is the table with every C_D x 1.2 (the monotone cubic scales with it).
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "traj_cd_scale";
   std::filesystem::create_directories(dir);

@@ -194,7 +194,6 @@ TEST(EarthCliTest, LatitudeUnitsAndMonteCarlo) {
   EXPECT_NE((bad_sweep.out + bad_sweep.err).find("earth.latitude"), std::string::npos);
 }
 
-constexpr double kInchFt = 1.0 / 12.0;
 
 TEST(TwistCliTest, StabilityFactorAndSpinDriftInTheSummary) {
   const RunResult r = run_traj({"summary", source_path("scenarios/rifle_308_spin_drift.json"), "--format", "csv"});
@@ -205,15 +204,16 @@ TEST(TwistCliTest, StabilityFactorAndSpinDriftInTheSummary) {
   EXPECT_NE(ls[0].find(",max_mach,stability_factor,spin_drift,"), std::string::npos) << ls[0];
   const double sg = csv_value(ls[0], ls[1], "stability_factor");
   EXPECT_NEAR(sg, 1.70774, 1e-4);  // Miller, 2650 ft/s, 59 degF and 29.92 inHg (tests/unit/spin_drift_test.cpp)
-  const double t = csv_value(ls[0], ls[1], "time_of_flight");
-  // Litz: 1.25 (Sg + 1.2) t^1.83 in, in feet (an English scenario), to the right.
-  EXPECT_NEAR(csv_value(ls[0], ls[1], "spin_drift"), 1.25 * (sg + 1.2) * std::pow(t, 1.83) * kInchFt, 1e-12);
+  // The run ends on the target plane (1000 yd): the drift there, in inches as the range table's.
+  const double t = csv_value(ls[0], ls[1], "target_time");
+  // Litz: 1.25 (Sg + 1.2) t^1.83 in, to the right.
+  EXPECT_NEAR(csv_value(ls[0], ls[1], "target_spin_drift"), 1.25 * (sg + 1.2) * std::pow(t, 1.83), 1e-12);
   // JSON: the same fields; left-hand twist drifts left.
   const RunResult j = run_traj({"summary", source_path("scenarios/rifle_308_spin_drift.json"), "--set",
                                 "body.twist_direction=left"});
   ASSERT_EQ(j.rc, 0) << j.err;
   EXPECT_NEAR(field(j.out, "stability_factor"), sg, 1e-12);
-  EXPECT_NEAR(field(j.out, "spin_drift"), -csv_value(ls[0], ls[1], "spin_drift"), 1e-12);
+  EXPECT_NEAR(field(j.out, "spin_drift"), -csv_value(ls[0], ls[1], "target_spin_drift"), 1e-12);
   // No twist: empty fields, no JSON keys.
   const RunResult n = run_traj({"summary", source_path("scenarios/rifle_308_g1.json")});
   ASSERT_EQ(n.rc, 0) << n.err;

@@ -75,7 +75,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         Implausible{"SightHeight",
                     R"({"units":"english",)" + kRifle +
-                        R"("launch":{"speed":2650,"angle":1,"height":"8 in","sight_height":"8 in"}})",
+                        R"("launch":{"speed":2650,"angle":1,"height":"8 in","sight_height":"8 in"},"target":{"height":0}})",
                     "launch.sight_height: 0.666667 ft is outside the plausible 0 ft to 0.5 ft (a scope sits 1.5 to 3 in "
                     "above the bore); computed as given"},
         Implausible{"PressureInHpaAsInHg",

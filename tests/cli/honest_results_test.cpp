@@ -137,8 +137,8 @@ TEST(SayWhatHappenedTest, StoppedByMaxTimeHasNoImpactButAFinalState) {
   }
   EXPECT_EQ(csv_value(ls[0], ls[1], "final_time"), 2.0);
   EXPECT_NEAR(csv_value(ls[0], ls[1], "final_y"), v * 2 - 0.5 * 9.8 * 4, 1e-9 * v);
-  // The final state follows the impact's columns, as the JSON's "final" follows "impact".
-  EXPECT_NE(ls[0].find(",impact_angle_deg,final_time,final_x,final_y,final_z,final_vx,final_vy,final_vz,final_speed,"
+  // The final state follows the impact's (and the target's) columns, as the JSON's "final" follows "target".
+  EXPECT_NE(ls[0].find(",target_spin_drift,final_time,final_x,final_y,final_z,final_vx,final_vy,final_vz,final_speed,"
                        "max_speed,"),
             std::string::npos)
       << ls[0];

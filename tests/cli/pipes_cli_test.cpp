@@ -177,7 +177,7 @@ TEST(Pipes, ColumnsErrors) {
       {{"run", "--columns", "t,,x", "--set", "launch.speed=20"}, "an empty column name"},
       {{"run", "--columns", "scenario", "--set", "launch.speed=20"}, "\"scenario\": not in this output"},
       {{"table", "--every", "10", "--columns", "x,spin_drift", "--set", "launch.speed=20"},
-       "\"spin_drift\": not in this table (it needs body.twist and drag); available: x,t,y"},
+       "\"spin_drift\": not in this table (it needs body.twist and drag); available: range,x,t,y"},
       {{"table", "--every", "10", "--columns", "x,yy", "--set", "launch.speed=20"}, "\"yy\": unknown column"},
   };
   for (const Case& c : cases) {
@@ -219,7 +219,7 @@ TEST(Pipes, HeaderUnitsFollowTheUnitSystem) {
   const RunResult t = run_traj({"table", "--header-units", "--every", "10 yd", "--to", "20 yd", "--set",
                                 "units=english", "--set", "launch.speed=300", "--set", "launch.angle=5"});
   ASSERT_EQ(t.rc, 0) << t.err;
-  EXPECT_TRUE(lines(t.out)[0].rfind("x[yd],t[s],y[ft],z[ft],speed[ft/s],mach,drop[in],drop_moa[MOA],", 0) == 0)
+  EXPECT_TRUE(lines(t.out)[0].rfind("range[yd],x[yd],t[s],y[ft],z[ft],speed[ft/s],mach,drop[in],drop_moa[MOA],", 0) == 0)
       << t.out;
 }
 

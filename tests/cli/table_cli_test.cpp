@@ -69,11 +69,13 @@ TEST(TableCliTest, HeaderAndRowsAtExactMultiples) {
   ASSERT_EQ(r.rc, 0) << r.err;
   const auto ls = lines(r.out);
   ASSERT_EQ(ls.size(), 11u) << r.out;
-  EXPECT_EQ(ls[0], "x,t,y,z,speed,mach,drop,drop_moa,drop_mil,windage,windage_moa,windage_mil,energy,angle_deg");
+  EXPECT_EQ(ls[0], "range,x,t,y,z,speed,mach,drop,drop_moa,drop_mil,windage,windage_moa,windage_mil,energy,angle_deg");
   const auto rows = rows_of(r.out);
   for (std::size_t k = 0; k < rows.size(); ++k) {
-    // x is printed in the unit of --every: exactly 100 k yd.
+    // range is printed in the unit of --every: exactly 100 k yd; with a level line of sight x is the same
+    // (the sight straight above the muzzle).
     EXPECT_EQ(split_csv(ls[k + 1])[0], std::to_string(100 * (k + 1)));
+    EXPECT_EQ(rows[k].at("x"), rows[k].at("range"));
     if (k > 0) {
       EXPECT_GT(rows[k].at("t"), rows[k - 1].at("t"));
     }
@@ -139,7 +141,8 @@ TEST(TableCliTest, AimZeroIsTheScenariosZero) {
   const auto j = nlohmann::json::parse(a.out);
   EXPECT_EQ(j.at("status"), "hit");
   EXPECT_EQ(j.at("solve"), "zero");
-  EXPECT_DOUBLE_EQ(j.at("zero").get<double>(), 300.0);  // ft
+  EXPECT_DOUBLE_EQ(j.at("zero").get<double>(), 100.0);  // echoed in the unit written
+  EXPECT_EQ(j.at("zero_unit"), "yd");
   EXPECT_LE(j.at("miss").get<double>() * kFt, kZeroTol);
   // Flown at that elevation the scenario (its launch.zero replaced by the angle) meets the line of
   // sight at 100 yd too. (The scenario's own solve may differ from aim's within Brent's 1e-11 rad.)
@@ -180,7 +183,7 @@ TEST(TableCliTest, MoaAndMilAgainstHandComputation) {
   // Level line of sight h above the muzzle: drop = y0 + h - y, seen from the sight over x: atan(drop / x).
   const auto rows = table({kRifle, "--every", "100 yd", "--to", "1000 yd", "--set", "wind={\"velocity\":[0,0,15]}"});
   ASSERT_EQ(rows.size(), 10u);
-  const double y0 = 100.0, h = 1.5 / 12.0;  // ft
+  const double y0 = 0.0, h = 1.5 / 12.0;  // ft
   for (const Row& r : rows) {
     const double x_ft = r.at("x") * 3.0;  // yd -> ft
     const double drop_ft = y0 + h - r.at("y");
@@ -200,7 +203,9 @@ TEST(TableCliTest, MoaAndMilAgainstHandComputation) {
 
 TEST(TableCliTest, VacuumTableAgainstTheClosedForm) {
   // y(x) = x tan(theta) - g x^2 / (2 v^2 cos^2 theta) from y0, t = x / (v cos theta); closed form and integrator.
-  const std::string s = R"({"launch":{"speed":300,"angle":10,"height":5,"sight_height":0.05}})";
+  // The ground given (target.height): a sight alone would leave the scenario without one, and
+  // the closed form needs it.
+  const std::string s = R"({"launch":{"speed":300,"angle":10,"height":5,"sight_height":0.05},"target":{"height":0}})";
   const double v = 300.0, th = 10.0 * kPi / 180.0, g = 9.8, y0 = 5.0, h = 0.05;
   for (const char* solver : {"analytic", "numeric"}) {
     const auto rows = table({"-", "--every", "250", "--solver", solver}, s);
@@ -293,20 +298,20 @@ TEST(TableCliTest, SpinDriftIsTheSummarysAtEachRowsTime) {
   const RunResult sum = run_traj({"summary", kTwist});
   ASSERT_EQ(sum.rc, 0) << sum.err;
   const auto js = nlohmann::json::parse(sum.out);
-  ASSERT_EQ(js.at("status"), "impact");
+  ASSERT_EQ(js.at("status"), "target");
   const double sg = js.at("stability_factor").get<double>();
-  const double drift_ft = js.at("spin_drift").get<double>();
-  // The row at the impact's downrange distance (bare: ft, this scenario's unit) is the impact.
-  const std::string x = fmt_angle(js.at("impact").at("x").get<double>());
-  const RunResult at = run_traj({"table", kTwist, "--every", x, "--to", x});
+  const double drift_in = js.at("target").at("spin_drift").get<double>();  // in, as the table's
+  // The row at the target's range (1000 yd, the line of sight level) is the hit on the target plane.
+  const RunResult at = run_traj({"table", kTwist, "--every", "1000 yd", "--to", "1000 yd"});
   ASSERT_EQ(at.rc, 0) << at.err;
   const auto ls = lines(at.out);
   ASSERT_EQ(ls.size(), 2u) << at.out;
-  EXPECT_EQ(ls[0], "x,t,y,z,speed,mach,drop,drop_moa,drop_mil,windage,windage_moa,windage_mil,energy,angle_deg,"
+  EXPECT_EQ(ls[0], "range,x,t,y,z,speed,mach,drop,drop_moa,drop_mil,windage,windage_moa,windage_mil,energy,angle_deg,"
                    "spin_drift");  // appended: the columns before it keep their places
-  const Row impact = rows_of(at.out).at(0);
-  expect_rel(impact.at("t"), js.at("time_of_flight").get<double>(), kDriftRel, "t at the impact row");
-  expect_rel(impact.at("spin_drift") * kIn / kFt, drift_ft, kDriftRel, "spin_drift (in) at the impact row");
+  const Row hit = rows_of(at.out).at(0);
+  expect_rel(hit.at("t"), js.at("target").at("time").get<double>(), kDriftRel, "t at the target's row");
+  expect_rel(hit.at("spin_drift"), drift_in, kDriftRel, "spin_drift (in) at the target's row");
+  expect_rel(hit.at("drop"), js.at("target").at("drop").get<double>(), kDriftRel, "drop (in) at the target's row");
   // Every 100 yd: Litz's formula at the row's time with the summary's Sg, 1.25 (Sg + 1.2) t^1.83 in.
   const auto rows = table({kTwist, "--every", "100 yd", "--to", "1000 yd"});
   ASSERT_EQ(rows.size(), 10u);
@@ -370,18 +375,35 @@ TEST(TableCliTest, SpinDriftColumnOnlyWithTwistAndDrag) {
 }
 
 TEST(TableCliTest, EndsBeforeToWithAWarning) {
-  // The .22 LR from 100 ft reaches the ground at ~665 yd: the table stops there, exit 5, one warning line.
+  // The .22 LR from 100 ft above a ground (given: a shooter's scenario has none) reaches it at
+  // ~665 yd: the table stops there, exit 5, one warning line.
   const std::string lr = source_path("scenarios/rimfire_22lr_subsonic.json");
-  const RunResult r = run_traj({"table", lr, "--every", "100 yd", "--to", "1000 yd"});
+  const std::vector<std::string> ground{"--set", "launch.height=100", "--set", "target.height=0"};
+  std::vector<std::string> args{"table", lr, "--every", "100 yd", "--to", "1000 yd"};
+  args.insert(args.end(), ground.begin(), ground.end());
+  const RunResult r = run_traj(args);
   EXPECT_EQ(r.rc, 5);
   EXPECT_EQ(lines(r.out).size(), 7u) << r.out;  // header and 100..600 yd
   EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
   EXPECT_NE(r.err.find("incomplete: the table ends at 600 yd (impact at t = "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("before --to 1000 yd"), std::string::npos) << r.err;
-  // Without --to the table runs to the impact: that is the answer, exit 0.
-  const RunResult all = run_traj({"table", lr, "--every", "100 yd"});
+  // Without --to (and without the target plane at 150 yd, which would end it) the table runs
+  // to the impact: that is the answer, exit 0.
+  std::vector<std::string> all_args{"table", lr, "--every", "100 yd", "--set", "target.distance=null"};
+  all_args.insert(all_args.end(), ground.begin(), ground.end());
+  const RunResult all = run_traj(all_args);
   EXPECT_EQ(all.rc, 0) << all.err;
   EXPECT_EQ(lines(all.out).size(), 7u);
+  // Without a ground, --to 1000 yd flies through the target plane (150 yd): every row, exit 0;
+  // without --to the target plane ends the table (the 100 yd row), exit 0.
+  const RunResult through = run_traj({"table", lr, "--every", "100 yd", "--to", "1000 yd"});
+  EXPECT_EQ(through.rc, 0) << through.err;
+  EXPECT_EQ(lines(through.out).size(), 11u) << through.out;
+  const RunResult to_target = run_traj({"table", lr, "--every", "100 yd", "--format", "json"});
+  EXPECT_EQ(to_target.rc, 0) << to_target.err;
+  const auto tj = nlohmann::json::parse(to_target.out);
+  EXPECT_EQ(tj.at("status"), "target");
+  EXPECT_EQ(tj.at("table").size(), 1u) << to_target.out;
   // A limit the scenario sets is a result, but not the table asked for up to --to.
   const RunResult lim = run_traj({"table", kRifle, "--every", "100 yd", "--to", "1000 yd", "--set", "solver.max_time=1"});
   EXPECT_EQ(lim.rc, 5);
@@ -441,17 +463,18 @@ TEST(TableCliTest, SweepAndMonteCarloKeepTheRiflesZero) {
     const RunResult r = run_traj({"summary", kRifle, "--set", "launch.zero=null", "--set", "launch.angle=" + base_angle,
                                   "--set", "launch.speed=" + speed});
     EXPECT_EQ(r.rc, 0) << r.err;
-    return nlohmann::json::parse(r.out).at("range").get<double>();
+    return nlohmann::json::parse(r.out).at("target").at("drop").get<double>();
   };
+  // The drop on the target plane at 1000 yd (in).
   for (const auto& [i, speed] : {std::pair{0, "2400"}, {1, "2900"}}) {
-    const double range = nlohmann::json::parse(pts[static_cast<std::size_t>(i)]).at("range").get<double>();
-    expect_rel(range, fixed_at(speed), 1e-12, "range");
+    const double drop = nlohmann::json::parse(pts[static_cast<std::size_t>(i)]).at("target").at("drop").get<double>();
+    expect_rel(drop, fixed_at(speed), 1e-12, "target drop");
     const RunResult one = run_traj({"summary", kRifle, "--set", std::string("launch.speed=") + speed});
     ASSERT_EQ(one.rc, 0) << one.err;
-    EXPECT_GT(std::fabs(range - nlohmann::json::parse(one.out).at("range").get<double>()), 1.0)
+    EXPECT_GT(std::fabs(drop - nlohmann::json::parse(one.out).at("target").at("drop").get<double>()), 1.0)
         << "the zero was solved again at " << speed << " ft/s";
   }
-  // Monte Carlo likewise: a sample's range is the base elevation's at its drawn speed.
+  // Monte Carlo likewise: a sample's drop on the target is the base elevation's at its drawn speed.
   const std::string samples = ::testing::TempDir() + "table_cli_mc.jsonl";
   const RunResult mc = run_traj({"montecarlo", kRifle, "--samples", "2", "--seed", "3", "--vary-normal",
                                  "launch.speed=2650,30", "--samples-out", samples});
@@ -465,7 +488,7 @@ TEST(TableCliTest, SweepAndMonteCarloKeepTheRiflesZero) {
   const auto first = nlohmann::json::parse(line);
   char sp[64];
   std::snprintf(sp, sizeof sp, "%.17g", first.at("launch.speed").get<double>());
-  expect_rel(first.at("range").get<double>(), fixed_at(sp), 1e-12, "mc range");
+  expect_rel(first.at("target_drop").get<double>(), fixed_at(sp), 1e-12, "mc target drop");
 }
 
 }  // namespace

@@ -16,12 +16,14 @@ namespace {
 const std::string kRifle = "scenarios/rifle_308_g1.json";  // 2650 ft/s, zero 100 yd
 
 // A rifle in a vacuum, where the bore angle can be read back from the summary
-// and the zero has a closed form: 800 m/s, the sight 5 cm above the bore.
+// and the zero has a closed form: 800 m/s, the sight 5 cm above the bore, over
+// a ground (given: a shooter's scenario has none of its own).
 constexpr double kG = 9.80665;        // m/s^2
 constexpr double kSight = 0.05;       // m
 constexpr double kNominalSpeed = 800;  // m/s
 const std::vector<std::string> kVacuumRifle{"--set", "gravity=9.80665", "--set", "launch.speed=800",
-                                            "--set", "launch.sight_height=0.05", "--set", "launch.zero=100"};
+                                            "--set", "launch.sight_height=0.05", "--set", "launch.zero=100",
+                                            "--set", "target.height=0"};
 // rad: the elevation read back from the printed apex time (17 digits) and the
 // one Brent's method finds for the zero (|drop| <= 1e-6 m at 100 m or more: 1e-8 rad).
 constexpr double kAngleTol = 1e-8;
@@ -88,10 +90,10 @@ TEST(ZeroCliTest, ASpeedSweepPointIsTheNominalSummary) {
   ASSERT_EQ(nominal.size(), 2u) << summary.out;
   EXPECT_EQ(points[0], "launch.speed," + nominal[0]);
   EXPECT_EQ(points[2], "2650," + nominal[1]);
-  // The same bore at other speeds: a slower bullet falls short, a faster one carries.
-  const double range = csv_value(nominal[0], nominal[1], "range");
-  EXPECT_LT(csv_value(points[0], points[1], "range"), range);
-  EXPECT_GT(csv_value(points[0], points[3], "range"), range);
+  // The same bore at other speeds: on the target plane (1000 yd) a slower bullet strikes lower, a faster one higher.
+  const double drop = csv_value(nominal[0], nominal[1], "target_drop");
+  EXPECT_GT(csv_value(points[0], points[1], "target_drop"), drop);
+  EXPECT_LT(csv_value(points[0], points[3], "target_drop"), drop);
 }
 
 }  // namespace

@@ -155,5 +155,60 @@ TEST(RangeTableTest, ZeroAgainstTheVacuumClosedForm) {
   EXPECT_FALSE(aim_zero(s.problem, io::launch_family(s), 200.0).found);
 }
 
+// Rows along an inclined line of sight, in vacuum: the row at range d is the first root of
+// (r(t) - o).u = d, a quadratic in t (u the line's direction, o the sight). The integrator's
+// rows (Newton on the dense output, the vertical term included) against that root, and the
+// closed form's (VacuumFlight) against it too.
+TEST(RangeTableTest, RowsAlongAnInclinedLineOfSightAreTheQuadraticsRoot) {
+  constexpr double kRowTimeRel = 1e-11;  // relative: the event's 1e-13 s and the integration at 1e-11
+  for (const double look : {30.0, -15.0}) {
+    io::Scenario s = scenario(R"({"gravity":9.8,"launch":{"speed":300,"angle":)" + std::to_string(look + 2.0) +
+                              R"(,"azimuth":30,"height":500,"sight_height":0.05,"look_angle":)" + std::to_string(look) +
+                              R"(},"target":{"height":0}})");
+    const Problem& p = s.problem;
+    const Sightline los = sightline(p);
+    const Vec3 v0 = p.launch.velocity, c0 = p.launch.position - los.origin;
+    const double b = v0.dot(los.along), q = 0.5 * kG * los.along.y();
+    for (const bool numeric : {false, true}) {
+      Problem pq = p;
+      pq.solver.force_numeric = numeric;
+      std::vector<RangeRow> rows;
+      const Summary sum = range_table(pq, RangeTableOptions{250.0, 1000.0, true}, [&](const RangeRow& r) { rows.push_back(r); });
+      ASSERT_EQ(rows.size(), 4u) << look << numeric;
+      EXPECT_EQ(sum.status, Status::downrange);
+      for (std::size_t k = 0; k < rows.size(); ++k) {
+        const double d = 250.0 * static_cast<double>(k + 1), e = d - c0.dot(los.along);
+        const double t = 2.0 * e / (b + std::sqrt(b * b - 4.0 * q * e));
+        EXPECT_EQ(rows[k].distance, d);
+        EXPECT_NEAR(rows[k].t, t, kRowTimeRel * t) << look << " " << numeric << " row " << k;
+        EXPECT_NEAR((position(rows[k].x) - los.origin).dot(los.along), d, kDistTol) << look << numeric;
+      }
+    }
+  }
+}
+
+// The vertical target plane in vacuum: crossed at t = X / (v cos(theta) cos(az-offset)), X its
+// horizontal distance D cos(look) - h sin(look) downrange; the hit's drop is the closed form's.
+TEST(RangeTableTest, TheTargetPlaneIsCrossedWhereTheClosedFormSays) {
+  constexpr double kHitRel = 1e-11;  // relative: the event's 1e-13 s and the integration at 1e-11
+  io::Scenario s = scenario(R"({"gravity":9.8,"launch":{"speed":300,"angle":22,"azimuth":30,"sight_height":0.05,)"
+                            R"("look_angle":20},"target":{"distance":2000}})");
+  const Problem& p = s.problem;
+  const Summary sum = solve(p, SolveOptions{}, nullptr);
+  ASSERT_EQ(sum.status, Status::target);
+  ASSERT_TRUE(sum.target);
+  const double X = 2000.0 * std::cos(20.0 * kDeg) - 0.05 * std::sin(20.0 * kDeg);
+  EXPECT_NEAR(target_plane_downrange(p), X, 1e-12 * X);
+  const double vh = 300.0 * std::cos(22.0 * kDeg), t = X / vh;
+  EXPECT_NEAR(sum.target->t, t, kHitRel * t);
+  EXPECT_NEAR(sum.target->horizontal, X, kDistTol);
+  // The closed form's point at t, measured against the line of sight.
+  const Sightline los = sightline(p);
+  const Vec3 r = p.launch.position + p.launch.velocity * t - 0.5 * kG * t * t * Vec3::UnitY();
+  EXPECT_NEAR(sum.target->drop, -(r - los.origin).dot(los.up), 1e-8);  // m
+  EXPECT_NEAR(sum.target->windage, 0.0, 1e-8);
+  EXPECT_FALSE(sum.impact);  // no ground in a shooter's scenario
+}
+
 }  // namespace
 }  // namespace traj

@@ -69,12 +69,14 @@ TEST(SummaryCsvTest, RowsHaveTheHeaderWidth) {
   EXPECT_EQ(header,
             "name,status,solver,units,case,time_of_flight,range,apex_time,apex_height,apex_x,apex_z,"
             "impact_time,impact_x,impact_y,impact_z,impact_vx,impact_vy,impact_vz,impact_speed,impact_angle_deg,"
-            "final_time,final_x,final_y,final_z,final_vx,final_vy,final_vz,final_speed,max_speed,max_acceleration,"
+            "target_time,target_distance,target_x,target_y,target_z,target_speed,target_drop,target_drop_moa,"
+            "target_drop_mil,target_windage,target_windage_moa,target_windage_mil,target_energy,target_angle_deg,"
+            "target_spin_drift,final_time,final_x,final_y,final_z,final_vx,final_vy,final_vz,final_speed,max_speed,max_acceleration,"
             "steps,rhs_evals,terminal_velocity,max_mach,stability_factor,spin_drift,spin_model,spin_factor,cd_model,"
             "liftoff_time,burnout_time,burnout_speed,burnout_altitude,burnout_x,burnout_mass,rail_exit_time,"
             "rail_exit_speed,total_impulse,propellant_mass\n");
-  EXPECT_EQ(width(header), 48) << header;  // 49 columns
-  for (const char* f : {"same_level_si.json", "golf_slice.json", "model_rocket.json"}) {
+  EXPECT_EQ(width(header), 63) << header;  // 64 columns
+  for (const char* f : {"same_level_si.json", "golf_slice.json", "model_rocket.json", "rifle_308_spin_drift.json"}) {
     const auto scenarios = load_scenarios(std::string(TRAJ_SOURCE_DIR) + "/scenarios/" + f, {});
     ASSERT_EQ(scenarios.size(), 1u) << f;
     Scenario s = scenarios[0];

@@ -46,7 +46,7 @@ constexpr std::string_view kEveryKey = R"({
            "twist": "1:10 in", "twist_direction": "left"},
   "launch": {"speed": 31, "angle": 0.3, "azimuth": 0.1, "height": 1.5, "velocity": [1, 2, 3], "x": 0.5, "z": 0.25,
              "zero": 90, "sight_height": 0.04, "look_angle": 0.01},
-  "target": {"height": 0.7},
+  "target": {"height": 0.7, "distance": 300},
   "drag": {"linear": 0.02, "cd": 0.4, "cd_table": "no_such_table.csv", "model": "G7", "bc": 0.3, "form_factor": 1.05,
            "cd_scale": 1.1},
   "atmosphere": {"model": "constant", "density": 1.1, "viscosity": 1.8e-5, "kinematic_viscosity": 1.5e-5,
@@ -285,6 +285,14 @@ TEST(ScenarioKeys, LeavingAKeyOutIsSettingItToItsDefault) {
         continue;  // a key this scenario cannot take (an isa key on constant air)
       }
       if (p == "atmosphere.viscosity" && v.atmosphere.temperature) continue;  // Sutherland's at that temperature
+      // Written or not, these decide whether the scenario has a ground: a sight makes it a
+      // shooter's, without one until target.height is written (docs/scenario-format.md).
+      if (p == "launch.sight_height" || p == "target.height") {
+        EXPECT_TRUE(same_flight(plain, with) || with.problem.target.ground != plain.problem.target.ground)
+            << src.name << " " << p;
+        ++compared[p];
+        continue;
+      }
       if (chooses_a_derivation(p)) {
         EXPECT_EQ(own_value(p, plain.problem), detail::default_si(k, UnitSystem::si)) << src.name << " " << p;
         EXPECT_TRUE(near(own_value(p, plain.problem), own_value(p, with.problem))) << src.name << " " << p;

@@ -20,15 +20,19 @@ void append_terminal(std::string& out, double terminal_velocity, UnitSystem u, b
 // of the question asked are there:
 //   --target: solve, target, status, message (unreachable), solutions, max_range (angle mode)
 //   --zero:   solve "zero", zero, status, then the zero's figures or a message
+//   the scenario's target plane: solve "target", target_distance, status, then the
+//             figures (as the zero's) and the correction from the scenario's elevation
 //   --max-range: status "max_range" and the flight, or "unreachable" and a message
+// The distances asked for are echoed in the unit they were written in (zero_unit, target.unit).
 struct AimAnswer {
   const Scenario& s;
-  std::string_view solve = {};  // "angle", "speed", "zero"; empty for --max-range
+  std::string_view solve = {};  // "angle", "speed", "zero", "target"; empty for --max-range
   std::string_view status = {};  // "hit", "unreachable", "max_range"
   std::string message = {};  // unreachable: why
-  std::optional<double> zero = {};        // m, --zero's distance
+  std::optional<GivenQuantity> zero = {};  // --zero's distance, as written
   std::optional<AimTarget> target = {};   // --target
-  const ZeroSolution* zero_solution = nullptr;  // --zero, found
+  GivenQuantity target_unit = {};         // the unit --target is echoed in (si: unused)
+  const ZeroSolution* zero_solution = nullptr;  // --zero or the target plane, found
   const MaxRange* max_range = nullptr;          // --max-range, found
   const AimResult* result = nullptr;            // --target
 };

@@ -13,18 +13,15 @@
 namespace traj::io {
 
 // A table distance as given on the command line ("100 yd", or a bare number
-// in the scenario's length unit) and the unit the x column is printed in:
+// in the scenario's length unit) and the unit range and x are printed in:
 // the one it was written with, or the scenario's length unit.
-struct TableDistance {
-  double si = 0.0;    // m
-  std::string unit;   // "yd", "m", "ft"
-  double per_unit = 1.0;  // m per `unit`
-};
+using TableDistance = GivenQuantity;
 // Throws InputError naming `option` for a malformed value, another dimension, or a value <= 0.
 TableDistance parse_table_distance(std::string_view text, const Scenario& s, std::string_view option);
 
-// The columns, in order: x,t,y,z,speed,mach,drop,drop_moa,drop_mil,windage,windage_moa,windage_mil,energy,angle_deg,
-// then spin_drift when the scenario has a twist and drag (traj::stability_factor); none otherwise.
+// The columns, in order: range,x,t,y,z,speed,mach,drop,drop_moa,drop_mil,windage,windage_moa,windage_mil,
+// energy (when the scenario gives a mass),angle_deg, then spin_drift when the scenario has a twist and drag
+// (traj::stability_factor); none otherwise.
 // --columns "x,drop,t": those, in that order (indices for the writers below; empty `list`: all).
 // Throws InputError naming an unknown, unavailable or repeated column and listing the available ones.
 using TableColumns = std::vector<std::size_t>;
@@ -32,7 +29,7 @@ TableColumns range_table_columns(const Scenario& s, std::string_view list = {});
 // With `units` (--header-units), each name with the unit its JSON "columns" object gives: "x[yd]", "mach".
 std::string range_table_csv_header(const Scenario& s, const TableColumns& c, const TableDistance& x_unit,
                                    bool units = false);
-// x in `x_unit`; the other lengths as docs/many-runs.md "Range tables" says (y, z: m | ft; drop, windage, spin_drift: cm | in).
+// range and x in `x_unit`; the other lengths as docs/many-runs.md "Range tables" says (y, z: m | ft; drop, windage, spin_drift: cm | in).
 void append_range_table_csv_row(std::string& out, const Scenario& s, const TableColumns& c,
                                 const TableDistance& x_unit, const RangeRow& r);
 // One line: {"name":...,"units":...,"status":...,"columns":{"x":"yd",...},"table":[{...},...]}

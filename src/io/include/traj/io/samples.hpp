@@ -29,6 +29,12 @@ struct SampleRecord {
   double lateral = kUndefined;  // the impact's offset z from the launch point (to the right of the line of fire)
   double apex = kUndefined, time_of_flight = kUndefined, impact_speed = kUndefined;
   double impact_x = kUndefined, impact_z = kUndefined;  // downrange and lateral offset of the impact from the launch point
+  // A scenario with a target plane (target.distance): the hit on it, NaN for a sample that
+  // did not reach it; drop and windage against the line of sight in in (English) or cm (SI).
+  bool has_target = false;
+  double target_time = kUndefined, target_speed = kUndefined;
+  double target_drop = kUndefined, target_windage = kUndefined;
+  double target_drop_moa = kUndefined, target_windage_moa = kUndefined;
 };
 
 // The sample's figures from its run, in the scenario's units: the status, the
@@ -67,13 +73,17 @@ class SampleStatistics {
     std::optional<std::string> shard;
   };
   // One JSON line: the head's fields, then samples, impacts, not_impact, failed, a spread for
-  // range, lateral, apex, time_of_flight, impact_speed, and the dispersion ellipse.
+  // range, lateral, apex, time_of_flight, impact_speed, and the dispersion ellipse; with a
+  // target plane also on_target, a spread for each target figure and the target's ellipse
+  // of (windage, drop).
   void append_json(std::string& out, const Head& head);
 
  private:
-  std::uint64_t samples_ = 0, impacts_ = 0, other_ = 0, failed_ = 0;
+  std::uint64_t samples_ = 0, impacts_ = 0, targets_ = 0, other_ = 0, failed_ = 0;
+  bool has_target_ = false;
   SpreadAccumulator range_, lateral_, apex_, tof_, speed_;
-  DispersionAccumulator dispersion_;
+  SpreadAccumulator target_time_, target_speed_, target_drop_, target_windage_, target_drop_moa_, target_windage_moa_;
+  DispersionAccumulator dispersion_, target_dispersion_;
 };
 
 }  // namespace traj::io

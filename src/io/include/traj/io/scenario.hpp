@@ -26,6 +26,7 @@ struct Scenario {
   double interval = 0.0;        // s between output rows; 0 = chosen automatically
   bool explicit_max_time = false;   // solver.max_time given (else it follows from the problem)
   bool explicit_max_steps = false;  // solver.max_steps given
+  bool has_mass = false;  // a mass written (body.mass, body.weight, rocket.initial_mass): energies are printed only then
   // Settings that cannot act in this scenario ("wind: has no effect without
   // drag or spin"), one line each without the source; the CLI prints them.
   std::vector<std::string> warnings;

@@ -45,6 +45,7 @@ struct PlotOptions {
   int width = 800;           // px, clamped to 200..10000
   int height = 600;          // px, clamped to 200..10000
   bool equal_scale = false;  // same length per pixel on both axes (true shapes)
+  bool y_down = false;       // the vertical axis grows down the page (the top view: +z, right of the line of fire)
 };
 
 // Axis range and tick step: ticks at the multiples of `step` in [lo, hi].

@@ -53,6 +53,18 @@ inline double from_si(double v, Dim d, UnitSystem u) { return (v - system_offset
 // malformed or non-finite number.
 double parse_quantity(std::string_view text, Dim d, UnitSystem u, std::string_view path);
 
+// A quantity as the user wrote it on the command line, to be echoed in the
+// unit written ("200 yd" echoes 200 yd, not 600 ft), or in the unit system's
+// for a bare number. For dimensions without an offset (not temperature).
+struct GivenQuantity {
+  double si = 0.0;        // SI value
+  std::string unit;       // "yd", "m", "ft": the unit written, or the unit system's
+  double per_unit = 1.0;  // SI per `unit`
+  double echo() const { return si / per_unit; }  // the value in `unit`
+};
+// parse_quantity, keeping the unit written. Throws as parse_quantity does.
+GivenQuantity parse_given(std::string_view text, Dim d, UnitSystem u, std::string_view path);
+
 // How parse_quantity reads `text`: "50 mph" is {50, "50", "mph"}, "0.5ms"
 // {0.5, "0.5", "ms"}, "12" {12, "12", ""} (the number may be non-finite:
 // "inf"). std::nullopt when `text` does not start with a number.
