@@ -24,17 +24,18 @@ class TableRowsTest : public ::testing::TestWithParam<const char*> {};
 TEST_P(TableRowsTest, FewRejectionsAndTheDocumentedAccuracy) {
   const io::Scenario s = shipped(GetParam());
   const Summary sum = solve(s.problem, {}, nullptr);
-  ASSERT_EQ(sum.status, Status::impact);
+  ASSERT_EQ(sum.status, Status::target);  // the shooters' scenarios end on their target plate
   const double attempts = static_cast<double>(sum.steps + sum.rejected_steps);
   EXPECT_LT(sum.rejected_steps / attempts, kMaxRejectedShare)
       << sum.rejected_steps << " rejected of " << attempts << " attempts";
   Problem fine = s.problem;
   fine.solver.rtol = fine.solver.atol = 1e-13;
   const Summary ref = solve(fine, {}, nullptr);
-  ASSERT_EQ(ref.status, Status::impact);
-  ASSERT_TRUE(sum.range && ref.range && sum.time_of_flight && ref.time_of_flight);
-  EXPECT_NEAR(*sum.range, *ref.range, kRangeRel * *ref.range);
-  EXPECT_NEAR(*sum.time_of_flight, *ref.time_of_flight, kRangeRel * *ref.time_of_flight);
+  ASSERT_EQ(ref.status, Status::target);
+  ASSERT_TRUE(sum.target && ref.target);
+  // The drop at the target, relative to the distance (1e-9 of 1000 yd: 0.9 um), and the time of flight.
+  EXPECT_NEAR(sum.target->drop, ref.target->drop, kRangeRel * ref.target->distance);
+  EXPECT_NEAR(sum.target->t, ref.target->t, kRangeRel * ref.target->t);
 }
 
 // The shooters' scenarios with a standard drag function (G1, G7: a table against Mach).
