@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
 # Builds traj and runs the whole test suite (README's second command; .ci/run calls it):
 # once in build/ (Release, with the benchmarks), then again in build-asan/ under
-# AddressSanitizer + UndefinedBehaviorSanitizer (docs/development.md "Sanitizers").
-# TRAJ_SKIP_ASAN=1 skips the sanitizer pass (a quick local run).
+# AddressSanitizer + UndefinedBehaviorSanitizer (docs/development.md "Sanitizers"),
+# then the libFuzzer targets, built with clang-14 in build-fuzz/, each for a
+# smoke run of 20000 inputs from its start corpus (docs/development.md "Fuzzing").
+# TRAJ_SKIP_ASAN=1 skips the sanitizer pass and TRAJ_SKIP_FUZZ=1 the fuzz smoke
+# (a quick local run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/deps.sh libbenchmark-dev libboost-dev libxml2-utils chromium python3 python3-scipy python3-jsonschema \
-  parallel gnuplot-nox groff-base
+  parallel gnuplot-nox groff-base clang-14 libclang-rt-14-dev
 jobs=$(nproc)
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DTRAJ_WERROR=ON -DTRAJ_BUILD_BENCH=ON >/dev/null
 cmake --build build -j "$jobs"
@@ -24,4 +27,16 @@ if [ "${TRAJ_SKIP_ASAN:-0}" != 1 ]; then
   # pass: under the sanitizers each of their ~130 traj starts costs 0.3 s, and
   # they test the docs, not memory safety (the CLI suites run here).
   ctest --test-dir build-asan -j "$jobs" --output-on-failure -E '^(doc_examples|manual\.examples)$'
+fi
+
+if [ "${TRAJ_SKIP_FUZZ:-0}" != 1 ]; then
+  # The fuzz targets build only with clang: this also keeps the code clang-clean, which
+  # GCC alone does not check (clang 14 takes no double template argument, for one).
+  # A smoke run, not a campaign: a crash or a broken oracle fails it.
+  mkdir -p build-fuzz
+  for target in pipeline scenario units cd_table motor; do
+    log="build-fuzz/smoke-$target.log"
+    ./fuzz/run.sh "$target" -runs=20000 >"$log" 2>&1 || { tail -n 30 "$log"; exit 1; }
+    grep -h "stat::number_of_executed_units" "$log" | sed "s/^/fuzz $target: /"
+  done
 fi

@@ -108,12 +108,16 @@ FieldValue sight_angle_deg(const ZeroSolution& z, const AimAnswer&) { return z.s
 FieldValue sight_angle_moa(const ZeroSolution& z, const AimAnswer&) { return z.sight_angle * kDeg * 60.0; }
 FieldValue look_angle_deg(const ZeroSolution&, const AimAnswer& a) { return a.s.problem.sight.look_angle * kDeg; }
 FieldValue zero_miss(const ZeroSolution& z, const AimAnswer&) { return z.miss; }
-// Aiming at the target plane: the change from the scenario's own elevation (+ up), to dial.
-template <double PerRad>
-FieldValue correction(const ZeroSolution& z, const AimAnswer& a) {
+// Aiming at the target plane: the change from the scenario's own elevation (+ up), to dial
+// (rad; functions of each unit, since clang 14 takes no double template argument).
+FieldValue correction(const ZeroSolution& z, const AimAnswer& a, double per_rad) {
   if (a.solve != "target") return Omitted{};
-  return (z.angle - launch_polar(a.s.problem).angle) * PerRad;
+  return (z.angle - launch_polar(a.s.problem).angle) * per_rad;
 }
+FieldValue correction_moa(const ZeroSolution& z, const AimAnswer& a) {
+  return correction(z, a, 180.0 * 60.0 / std::numbers::pi);
+}
+FieldValue correction_mil(const ZeroSolution& z, const AimAnswer& a) { return correction(z, a, 1000.0); }
 FieldValue zero_time(const ZeroSolution& z, const AimAnswer&) { return z.at_zero.t; }
 FieldValue max_range_distance(const AimAnswer& a) { return a.max_range->range; }
 // The angle of the answer: the zero's or the maximum range's elevation.
@@ -169,8 +173,8 @@ constexpr Field<AimAnswer> kAim[] = {
     {.name = "sight_angle_deg", .get = of_zero<sight_angle_deg>, .unit = "deg"},
     {.name = "sight_angle_moa", .get = of_zero<sight_angle_moa>, .unit = "MOA"},
     {.name = "look_angle_deg", .get = of_zero<look_angle_deg>, .unit = "deg"},
-    {.name = "correction_moa", .get = of_zero<correction<180.0 * 60.0 / std::numbers::pi>>, .unit = "MOA"},
-    {.name = "correction_mil", .get = of_zero<correction<1000.0>>, .unit = "mil"},
+    {.name = "correction_moa", .get = of_zero<correction_moa>, .unit = "MOA"},
+    {.name = "correction_mil", .get = of_zero<correction_mil>, .unit = "mil"},
     {.name = "miss", .dim = Dim::length, .get = of_zero<zero_miss>},
     {.name = "time", .dim = Dim::time, .get = of_zero<zero_time>},
     {.name = "range", .dim = Dim::length, .get = of_max_range<max_range_distance>},
