@@ -51,6 +51,19 @@ for j in 1 0; do
   report "montecarlo -j$j" 400000 samples $j $cpu
 done
 
+# Monte Carlo of the issue's other two cases: the shipped 6.5 CM G7 rifle to its
+# 1000 yd target (zeroed once, muzzle velocity and wind varied), and the dual-deploy
+# rocket in wind (wind speed and thrust varied).
+SRC=$(cd "$(dirname "$0")/.." && pwd)
+for j in 1 0; do
+  cpu=$( { time "$TRAJ" montecarlo "$SRC/scenarios/rifle_65cm_g7.json" --samples 40000 -j$j \
+    --vary-normal launch.speed=2710,10 --vary-normal wind.speed=5,2 > /dev/null 2>&1; } 2>&1 )
+  report "montecarlo rifle_65cm_g7 -j$j" 40000 samples $j $cpu
+  cpu=$( { time "$TRAJ" montecarlo "$SRC/scenarios/dual_deploy_m1670.json" --samples 4000 -j$j \
+    --vary-normal wind.speed=5,1 --vary-normal rocket.thrust_scale=1,0.03 > /dev/null 2>&1; } 2>&1 )
+  report "montecarlo dual_deploy_m1670 -j$j" 4000 samples $j $cpu
+done
+
 # The engine table: time per trajectory, RHS evaluations, range error.
 if [ -x "$BUILD/bench/traj_bench" ]; then
   echo "engine (load $(load)):"

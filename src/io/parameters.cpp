@@ -47,6 +47,33 @@ struct Varier::Impl {
   }
 };
 
+namespace {
+
+// Whether the document has a value at the dotted path (an array index as a number).
+bool has_path(const json& doc, const std::string& path) {
+  const json* node = &doc;
+  for (std::size_t start = 0; start <= path.size();) {
+    std::size_t dot = path.find('.', start);
+    if (dot == std::string::npos) dot = path.size();
+    const std::string part = path.substr(start, dot - start);
+    start = dot + 1;
+    if (node->is_object()) {
+      const auto it = node->find(part);
+      if (it == node->end()) return false;
+      node = &*it;
+    } else if (node->is_array() && !part.empty() && part.find_first_not_of("0123456789") == std::string::npos) {
+      const std::size_t k = std::stoul(part);
+      if (k >= node->size()) return false;
+      node = &(*node)[k];
+    } else {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 Varier::Varier(const std::string& text, const SourceInfo& src, const std::vector<Override>& overrides,
                const std::vector<std::string>& paths, const std::vector<std::string>& what)
     : impl_(std::make_unique<Impl>()) {
@@ -75,19 +102,44 @@ Varier::Varier(const std::string& text, const SourceInfo& src, const std::vector
   // wind a vector, a key that takes no number) fails at every point. It is
   // one error before the first point, naming the option. What depends on the
   // value (a range, derive()'s checks) is each point's.
+  // The same for what the path needs beside it (wind.speed needs wind.from): a
+  // derivation with the number that fails on another key than the varied one
+  // fails at every point too; one that fails on the varied key is the
+  // number's own (a range), left to each point.
   for (std::size_t i = 0; i < paths.size(); ++i) {
-    if (m.setters[i]) continue;
     json d = m.doc;
+    const std::string option = i < what.size() ? what[i] : fmt::format("--vary {}", paths[i]);
     try {
       detail::apply_scenario_override(d, Override{paths[i], "1"});
-      (void)detail::read_values(d, "", src, 0);
+      if (!m.setters[i]) (void)detail::read_values(d, "", src, 0);
     } catch (const InputError& e) {
       std::string why = e.what();
       // apply_scenario_override's "--set PATH: ...": the option here is not --set.
       if (const std::string set = fmt::format("--set {}: ", paths[i]); why.starts_with(set)) why.erase(0, set.size());
-      const std::string option = i < what.size() ? what[i] : fmt::format("--vary {}", paths[i]);
       throw InputError(fmt::format("{}: {} cannot be varied in {}: {}", option, paths[i], src.name, why));
     }
+    // Only a path the scenario lacks (the nominal derives with its own value), and only
+    // when neither 1 nor 0 derive: a contradiction of one value ("dropped" with an
+    // angle of 1) is that point's.
+    if (has_path(m.doc, paths[i])) continue;
+    std::optional<InputError> structural;
+    for (const char* value : {"1", "0"}) {
+      json dv = m.doc;
+      detail::apply_scenario_override(dv, Override{paths[i], value});
+      try {
+        (void)detail::build_scenario(dv, "", SourceInfo{"", src.base_dir}, 0, false);
+        structural.reset();
+        break;
+      } catch (const InputError& e) {
+        std::string why = e.what();
+        if (why.starts_with(":1: ")) why.erase(0, 4);  // the line of the empty source name
+        if (why.starts_with(": ")) why.erase(0, 2);
+        if (why.starts_with(paths[i] + ":") || why.starts_with(paths[i] + " ")) break;  // the number's own error
+        structural.emplace(fmt::format("{}: {} cannot be varied in {}: {}", option, paths[i], src.name, why),
+                           e.unreadable_file);
+      }
+    }
+    if (structural) throw *structural;
   }
 }
 

@@ -50,6 +50,13 @@ const Refused kRefused[] = {
      "traj: --vary-normal wind.from=90,5: wind.from cannot be varied in " + kGolf + ": wind is an array, not an object"},
     {"PlotPathThatCannotApply", {"plot", kGolf, "--vary", "wind.from=0,90"},
      "traj: --vary wind.from=0,90: wind.from cannot be varied in " + kGolf + ": wind is an array, not an object"},
+    // A path that needs another key the scenario lacks (a wind speed needs its direction).
+    {"MonteCarloPathThatNeedsAnother",
+     {"montecarlo", source_path("scenarios/rifle_65cm_g7.json"), "--samples", "40", "--vary-normal",
+      "launch.speed=2710,10", "--vary-normal", "wind.speed=5,2"},
+     "traj: --vary-normal wind.speed=5,2: wind.speed cannot be varied in " +
+         source_path("scenarios/rifle_65cm_g7.json") +
+         ": wind.from: required with speed (the direction the wind blows from)"},
     // A key that takes no number can never be varied.
     {"SweepFlagPath", {"sweep", kGolf, "--vary", "solver.numeric=0,1"},
      "traj: --vary solver.numeric=0,1: solver.numeric cannot be varied in " + kGolf +

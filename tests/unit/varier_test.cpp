@@ -58,9 +58,16 @@ TEST(VarierTest, StageValuesAreDirectAndMatchReparse) {
   EXPECT_EQ(s.problem.body.mass, 2 + 1.5 + 4 + 1.25);  // the part above + each stage's dry mass and propellant
   EXPECT_EQ(s.problem.rocket->stages[1].ignition_delay, 0.75);
   EXPECT_EQ(s.problem.rocket->stages[0].dropped_mass, r.problem.rocket->stages[0].dropped_mass);
-  // A stage the scenario does not have: --set's route (and its message).
-  const Varier past(text, SourceInfo{"x.json", ""}, {}, {paths[3]});
-  EXPECT_FALSE(past.direct(0));
+  // A stage the scenario does not have is a stage without a motor at every point: refused once.
+  try {
+    const Varier past(text, SourceInfo{"x.json", ""}, {}, {paths[3]});
+    ADD_FAILURE() << "a third stage without a motor was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "--vary rocket.stages.2.dry_mass: rocket.stages.2.dry_mass cannot be varied in x.json: rocket.stages[2]: "
+              "give motor (a thrust curve file) or a constant burn (burn_rate, exhaust_velocity or isp, and "
+              "propellant_mass or burn_time)");
+  }
 }
 
 TEST(VarierTest, EnglishUnitsAreConverted) {
