@@ -57,7 +57,8 @@ done
 SRC=$(cd "$(dirname "$0")/.." && pwd)
 for j in 1 0; do
   cpu=$( { time "$TRAJ" montecarlo "$SRC/scenarios/rifle_65cm_g7.json" --samples 40000 -j$j \
-    --vary-normal launch.speed=2710,10 --vary-normal wind.speed=5,2 > /dev/null 2>&1; } 2>&1 )
+    --set wind.speed=10 --set wind.from=90 --vary-normal launch.speed=2710,10 --vary-normal wind.speed=10,2 \
+    > /dev/null 2>&1; } 2>&1 )
   report "montecarlo rifle_65cm_g7 -j$j" 40000 samples $j $cpu
   cpu=$( { time "$TRAJ" montecarlo "$SRC/scenarios/dual_deploy_m1670.json" --samples 4000 -j$j \
     --vary-normal wind.speed=5,1 --vary-normal rocket.thrust_scale=1,0.03 > /dev/null 2>&1; } 2>&1 )

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "run_traj.hpp"
+#include "scratch_dir.hpp"
 
 namespace traj::test {
 namespace {
@@ -29,20 +30,6 @@ const std::string kTwo =
 
 bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
-struct Scratch {
-  std::filesystem::path dir;
-  Scratch() {
-    dir = std::filesystem::temp_directory_path() / ("traj_files_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-  }
-  ~Scratch() { std::filesystem::remove_all(dir); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const std::filesystem::path p = dir / name;
-    std::filesystem::create_directories(p.parent_path());
-    std::ofstream(p) << text;
-    return p.string();
-  }
-};
 
 // Refused: exit `rc`, nothing on stdout, stderr exactly `line`.
 void expect_refused(const RunResult& r, int rc, const std::string& line) {
@@ -112,7 +99,7 @@ TEST(InteropTest, TableAndAimSayTheyTakeOneScenario) {
 
 // traj sweep two.jsonl reported valid JSON Lines as malformed JSON at two.jsonl:2:1.
 TEST(InteropTest, SweepAndMonteCarloRefuseJsonLinesOfSeveral) {
-  Scratch t;
+  ScratchDir t{"files"};
   const std::string two = t.write("two.jsonl", kTwo);
   expect_refused(run_traj({"sweep", two, "--vary", "launch.angle=10,20"}), 2,
                  "traj: " + two + ": JSON Lines of several scenarios (line 2 is a second one); sweep varies one "
@@ -150,7 +137,7 @@ struct InDir {
 // With a file, --set rocket.motor=M.eng was resolved beside the scenario; without one, in the
 // current directory. Now --set's file is the current directory's, always.
 TEST(FilesTest, SetFileIsRelativeToTheCurrentDirectory) {
-  Scratch t;
+  ScratchDir t{"files"};
   std::filesystem::create_directories(t.dir / "sub");
   std::filesystem::copy_file(kD10, t.dir / "sub" / "m.eng");
   std::filesystem::copy_file(kC6, t.dir / "m.eng");
@@ -171,7 +158,7 @@ TEST(FilesTest, SetFileIsRelativeToTheCurrentDirectory) {
 
 // TRAJ_DATA_PATH is searched after the directory of the file that names the data file.
 TEST(FilesTest, DataPathIsSearched) {
-  Scratch t;
+  ScratchDir t{"files"};
   std::filesystem::create_directories(t.dir / "lib" / "motors");
   std::filesystem::copy_file(kC6, t.dir / "lib" / "motors" / "c6.eng");
   const std::string scenario = t.write("sub/r.json", rocket("motors/c6.eng"));
@@ -188,7 +175,7 @@ TEST(FilesTest, DataPathIsSearched) {
 // The installed share/traj/data was never searched: an installed traj (bin/traj beside
 // share/traj/data) finds the shipped motors by their names there.
 TEST(FilesTest, InstalledDataIsSearched) {
-  Scratch t;
+  ScratchDir t{"files"};
   std::filesystem::create_directories(t.dir / "bin");
   std::filesystem::create_directories(t.dir / "share" / "traj" / "data" / "motors");
   std::filesystem::copy_file(TRAJ_EXE, t.dir / "bin" / "traj");
@@ -213,7 +200,7 @@ TEST(FilesTest, MissingDataFileIsExitThree) {
       run_traj({"run", "-"}, R"({"body":{"mass":1,"diameter":0.1},"drag":{"cd_table":"/no/such.csv"},"launch":{"speed":10}})"),
       3, "traj: -: drag.cd_table: /no/such.csv: cannot open: No such file or directory");
   // A damaged one is invalid input, exit 2, as before.
-  Scratch t;
+  ScratchDir t{"files"};
   const std::string bad = t.write("bad.eng", "not a motor\n");
   const RunResult r = run_traj({"summary", "-"}, rocket(bad));
   EXPECT_EQ(r.rc, 2) << r.err;

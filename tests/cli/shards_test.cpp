@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "run_traj.hpp"
+#include "scratch_dir.hpp"
 
 namespace traj::test {
 namespace {
@@ -24,15 +25,6 @@ using json = nlohmann::json;
 const std::string kGolf = source_path("scenarios/golf_dop853.json");
 constexpr const char* kSamples = "300";  // three shards of 100
 
-struct Scratch {
-  std::filesystem::path dir;
-  Scratch() {
-    dir = std::filesystem::temp_directory_path() / ("traj_shards_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-  }
-  ~Scratch() { std::filesystem::remove_all(dir); }
-  std::string file(const std::string& name) const { return (dir / name).string(); }
-};
 
 // montecarlo over kGolf with `vary` (one option and its value), shard `shard` ("" for the whole
 // run), its samples into `samples_out`; returns the statistics line.
@@ -64,7 +56,7 @@ class ShardsTest : public ::testing::Test {
     EXPECT_TRUE(r.out.empty()) << r.out.substr(0, 300);
     EXPECT_EQ(r.err, line + "\n");
   }
-  Scratch t_;
+  ScratchDir t_{"shards"};
   std::string single_;
   std::vector<std::string> shard_stats_;
 };

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "run_traj.hpp"
+#include "scratch_dir.hpp"
 
 namespace traj::test {
 namespace {
@@ -111,15 +112,6 @@ TEST(StrictBatchTest, ValueErrorsStayEachPointsOwn) {
   EXPECT_NE(r.err.find("grid point 1 (launch.angle=95)"), std::string::npos) << r.err;
 }
 
-// A scratch directory, removed at the end.
-struct Scratch {
-  std::filesystem::path dir;
-  Scratch() {
-    dir = std::filesystem::temp_directory_path() / ("traj_strict_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-  }
-  ~Scratch() { std::filesystem::remove_all(dir); }
-};
 
 std::string read_all(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -129,7 +121,7 @@ std::string read_all(const std::filesystem::path& p) {
 }
 
 TEST(StrictBatchTest, OutputNamingAnInputIsRefused) {
-  Scratch t;
+  ScratchDir t{"strict"};
   const std::filesystem::path shot = t.dir / "shot.json";
   std::filesystem::copy_file(kGolf, shot);
   const std::string before = read_all(shot);
@@ -154,7 +146,7 @@ TEST(StrictBatchTest, OutputNamingAnInputIsRefused) {
 }
 
 TEST(StrictBatchTest, HeaderOnlyCsvIsNothingToPlot) {
-  Scratch t;
+  ScratchDir t{"strict"};
   const std::filesystem::path csv = t.dir / "empty.csv";
   std::ofstream(csv) << "t,x,y,z,vx,vy,vz,speed\n";
   const RunResult r = run_traj({"plot", "--csv", csv.string()});
