@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 # Range error and RHS evaluations of dopri5 and dop853 at several tolerances on
-# every shipped scenario, against dop853 at 1e-13 (docs/physics.md "Integrators"). Not a test.
+# every shipped scenario, against dop853 at 1e-13 (docs/physics.md "Integrators"): the range, or for a
+# shooter's scenario ending on its target plate the drop there relative to the distance. Not a test.
 # Usage: python3 bench/methods.py build/traj   (from the source root)
 import json, subprocess, glob, sys
 traj = sys.argv[1]
@@ -17,11 +18,19 @@ for path in sorted(glob.glob("scenarios/*.json")):
     ref = run(path, *ref_cfg)
     res = {c: run(path, *c) for c in cfgs}
     for i, r in enumerate(ref):
-        if "range" not in r or r.get("status") != "impact" or not r.get("range"): continue
+        # The answer: the range at an impact; at a shooter's target plate, the drop (relative to the distance).
+        if r.get("status") == "target" and r.get("target"):
+            fig = lambda x: x["target"]["drop"]
+            scale = abs(r["target"]["distance"])
+        elif r.get("status") == "impact" and r.get("range"):
+            fig = lambda x: x["range"]
+            scale = abs(r["range"])
+        else:
+            continue
         line = [path.split("/")[-1] + (f"[{i}]" if len(ref) > 1 else "")]
         for c in cfgs:
             x = res[c][i]
-            err = abs(x["range"] - r["range"]) / abs(r["range"])
+            err = abs(fig(x) - fig(r)) / scale
             worst[c] = max(worst[c], err); evals[c] += x.get("rhs_evals", 0)
             line.append(f"{err:.1e}/{x.get('rhs_evals')}")
         rows.append(line)
