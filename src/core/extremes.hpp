@@ -86,6 +86,7 @@ class Extremes {
                    const StateVec& f1, Dense& dense) {
     const double d = kDifference * (t1 - t0);  // s
     const auto rate = [&](const StateVec& x, const StateVec& f) {  // dM/dt along dx/dt = f
+      if (const std::optional<double> exact = f_.sys.mach_rate(x, f)) return *exact;
       return (f_.mach(x + d * f) - f_.mach(x - d * f)) / (2.0 * d);
     };
     if (!(rate(x0, f0) > 0.0 && rate(x1, f1) < 0.0)) return;

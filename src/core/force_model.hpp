@@ -182,6 +182,18 @@ class SystemT {
   // Mach number of the air-relative velocity at state x: |v - wind(r)| / c(y).
   double mach(const StateVec& x) const
     requires(!kIsLanes<T>);
+  // dM/dt at state x along dx/dt = f, exactly, in constant air and a uniform
+  // wind: (v_rel . a) / (|v_rel| c); none where the air or the wind vary with
+  // the position (a central difference is the caller's).
+  std::optional<double> mach_rate(const StateVec& x, const StateVec& f) const
+    requires(!kIsLanes<T>)
+  {
+    if (!constant_air_ || wind_varies_) return std::nullopt;
+    const Vec3 v_rel = x.segment<3>(3) - wind_u_;
+    const double speed = v_rel.norm();
+    if (!(speed > 0.0)) return std::nullopt;
+    return v_rel.dot(f.segment<3>(3)) / (speed * air_.speed_of_sound);
+  }
   // Whether a model interpolates a table (C_D against Mach or Re), whose rows
   // are kinks of the right-hand side that no step should straddle.
   bool has_rows() const { return has_rows_; }
