@@ -50,6 +50,7 @@ struct McOptions {
   std::string samples_format = "json";
   std::string output;
   unsigned jobs = 0;
+  double confidence = kDefaultConfidence;
 };
 
 Uncertain parse_uncertain(const std::string& text, bool normal) {
@@ -249,6 +250,7 @@ int merge(const McOptions& o) {
   head.merged = o.merge.size();
   head.shard = false;
   head.units = units.value_or(io::UnitSystem::si);
+  head.confidence = o.confidence;
   stats.append_json(out, head);
   write_output(o.output, out);
   return warnings.exit_code();
@@ -271,6 +273,10 @@ int run(const McOptions& o) {
   inputs.insert(inputs.end(), o.merge.begin(), o.merge.end());
   refuse_overwriting_inputs(o.output, inputs, "-o");
   refuse_overwriting_inputs(o.samples_out, inputs, "--samples-out");
+  if (!(o.confidence > 0.0 && o.confidence < 1.0)) {
+    throw io::InputError(fmt::format("--confidence {}: expected a probability between 0 and 1 (0.95: 95 %)",
+                                     o.confidence));
+  }
   if (!o.merge.empty()) {
     if (!o.input.files.empty() || o.samples > 0) throw io::InputError("--merge takes only per-sample files");
     return merge(o);
@@ -397,6 +403,7 @@ int run(const McOptions& o) {
   io::SampleStatistics::Head head;
   head.id = id;
   head.units = base.units;
+  head.confidence = o.confidence;
   stats.append_json(out, head);
   stats_out.write(out);
   if (samples_out) samples_out->commit();
@@ -425,6 +432,10 @@ Action setup_montecarlo(Command& app) {
       ->check(one_of({"json", "csv"}));
   sub->add_option("--merge", opt->merge, "Statistics of per-sample JSON Lines files (the shards of one run, checked) instead of a run")
       ->type_name("FILES");
+  sub->add_option("--confidence", opt->confidence,
+                  "Confidence of every statistic's interval (default 0.95): mean (Student t), stddev (chi-square), "
+                  "percentiles (order statistics), ellipse axes (normal theory)")
+      ->type_name("C");
   add_output_option(*sub, opt->output, "Write the statistics");
   add_jobs_option(*sub, opt->jobs);
   add_precision_option(*sub);

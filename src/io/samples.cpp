@@ -279,12 +279,20 @@ struct StatisticsRecord {
   Spread range, lateral, apex, tof, speed;
   long dispersion_count;
   Ellipse e;
+  EllipseIntervals ei;
   bool has_target;
   std::uint64_t on_target;
   Spread target_time, target_speed, target_drop, target_windage, target_drop_moa, target_windage_moa;
   long target_count;
   Ellipse te;  // of (windage, drop) on the target plane
+  EllipseIntervals tei;
 };
+
+// An end of an ellipse axis' interval (ellipse_intervals: normal theory, chi-square).
+template <EllipseIntervals StatisticsRecord::*E, Interval EllipseIntervals::*A, double Interval::*End>
+FieldValue axis_end(const StatisticsRecord& r) {
+  return (r.*E).*A.*End;
+}
 
 // {count, mean, stddev, min, p05, p50, p95, max} of one figure.
 template <Spread StatisticsRecord::*M>
@@ -297,6 +305,18 @@ constexpr Field<StatisticsRecord> kSpread[] = {
     {.name = "p50", .get = [](const StatisticsRecord& r) -> FieldValue { return (r.*M).p50; }},
     {.name = "p95", .get = [](const StatisticsRecord& r) -> FieldValue { return (r.*M).p95; }},
     {.name = "max", .get = [](const StatisticsRecord& r) -> FieldValue { return (r.*M).max; }},
+    // The intervals at the record's `confidence`, after the figures (so a reader of the
+    // figures before them sees the same line as before the intervals).
+    {.name = "mean_lo", .get = [](const StatisticsRecord& r) -> FieldValue { return (r.*M).mean_lo; }},
+    {.name = "mean_hi", .get = [](const StatisticsRecord& r) -> FieldValue { return (r.*M).mean_hi; }},
+    {.name = "stddev_lo", .get = [](const StatisticsRecord& r) -> FieldValue { return (r.*M).stddev_lo; }},
+    {.name = "stddev_hi", .get = [](const StatisticsRecord& r) -> FieldValue { return (r.*M).stddev_hi; }},
+    {.name = "p05_lo", .get = [](const StatisticsRecord& r) -> FieldValue { return (r.*M).p05_lo; }},
+    {.name = "p05_hi", .get = [](const StatisticsRecord& r) -> FieldValue { return (r.*M).p05_hi; }},
+    {.name = "p50_lo", .get = [](const StatisticsRecord& r) -> FieldValue { return (r.*M).p50_lo; }},
+    {.name = "p50_hi", .get = [](const StatisticsRecord& r) -> FieldValue { return (r.*M).p50_hi; }},
+    {.name = "p95_lo", .get = [](const StatisticsRecord& r) -> FieldValue { return (r.*M).p95_lo; }},
+    {.name = "p95_hi", .get = [](const StatisticsRecord& r) -> FieldValue { return (r.*M).p95_hi; }},
 };
 
 // The impact points' ellipse (a rocket's landing ellipse): centre, covariance, 1-sigma
@@ -317,6 +337,10 @@ constexpr Field<StatisticsRecord> kDispersion[] = {
     {.name = "angle_deg", .get = [](const StatisticsRecord& r) -> FieldValue { return r.e.angle * 180.0 / std::numbers::pi; }},
     {.name = "major_95", .get = [](const StatisticsRecord& r) -> FieldValue { return kEllipse95 * r.e.major; }},
     {.name = "minor_95", .get = [](const StatisticsRecord& r) -> FieldValue { return kEllipse95 * r.e.minor; }},
+    {.name = "major_lo", .get = axis_end<&StatisticsRecord::ei, &EllipseIntervals::major, &Interval::lo>},
+    {.name = "major_hi", .get = axis_end<&StatisticsRecord::ei, &EllipseIntervals::major, &Interval::hi>},
+    {.name = "minor_lo", .get = axis_end<&StatisticsRecord::ei, &EllipseIntervals::minor, &Interval::lo>},
+    {.name = "minor_hi", .get = axis_end<&StatisticsRecord::ei, &EllipseIntervals::minor, &Interval::hi>},
 };
 
 // The hits on the target plane: the ellipse of (windage, drop), in in (English) or cm (SI).
@@ -336,6 +360,10 @@ constexpr Field<StatisticsRecord> kTargetDispersion[] = {
     {.name = "angle_deg", .get = [](const StatisticsRecord& r) -> FieldValue { return r.te.angle * 180.0 / std::numbers::pi; }},
     {.name = "major_95", .get = [](const StatisticsRecord& r) -> FieldValue { return kEllipse95 * r.te.major; }},
     {.name = "minor_95", .get = [](const StatisticsRecord& r) -> FieldValue { return kEllipse95 * r.te.minor; }},
+    {.name = "major_lo", .get = axis_end<&StatisticsRecord::tei, &EllipseIntervals::major, &Interval::lo>},
+    {.name = "major_hi", .get = axis_end<&StatisticsRecord::tei, &EllipseIntervals::major, &Interval::hi>},
+    {.name = "minor_lo", .get = axis_end<&StatisticsRecord::tei, &EllipseIntervals::minor, &Interval::lo>},
+    {.name = "minor_hi", .get = axis_end<&StatisticsRecord::tei, &EllipseIntervals::minor, &Interval::hi>},
 };
 
 FieldValue present(const StatisticsRecord&) { return true; }
@@ -378,6 +406,7 @@ constexpr Field<StatisticsRecord> kStatistics[] = {
     {.name = "impacts", .get = [](const StatisticsRecord& r) -> FieldValue { return r.impacts; }},
     {.name = "not_impact", .get = [](const StatisticsRecord& r) -> FieldValue { return r.not_impact; }},
     {.name = "failed", .get = [](const StatisticsRecord& r) -> FieldValue { return r.failed; }},
+    {.name = "confidence", .get = [](const StatisticsRecord& r) -> FieldValue { return r.head.confidence; }},
     {.name = "range", .get = present, .group = kSpread<&StatisticsRecord::range>},
     {.name = "lateral", .get = present, .group = kSpread<&StatisticsRecord::lateral>},
     {.name = "apex", .get = present, .group = kSpread<&StatisticsRecord::apex>},
@@ -445,29 +474,33 @@ void SampleStatistics::add(const SampleRecord& r) {
 
 void SampleStatistics::append_json(std::string& out, const Head& head) {
   const std::string shard = head.id ? fmt::format("{}/{}", head.id->shard_k, head.id->shard_m) : std::string();
+  const double c = head.confidence;
+  const Ellipse e = dispersion_.ellipse(), te = target_dispersion_.ellipse();
   const StatisticsRecord rec{head,
                              shard,
                              samples_,
                              impacts_,
                              other_,
                              failed_,
-                             range_.result(),
-                             lateral_.result(),
-                             apex_.result(),
-                             tof_.result(),
-                             speed_.result(),
+                             range_.result(c),
+                             lateral_.result(c),
+                             apex_.result(c),
+                             tof_.result(c),
+                             speed_.result(c),
                              dispersion_.count(),
-                             dispersion_.ellipse(),
+                             e,
+                             ellipse_intervals(e, dispersion_.count(), c),
                              has_target_,
                              targets_,
-                             target_time_.result(),
-                             target_speed_.result(),
-                             target_drop_.result(),
-                             target_windage_.result(),
-                             target_drop_moa_.result(),
-                             target_windage_moa_.result(),
+                             target_time_.result(c),
+                             target_speed_.result(c),
+                             target_drop_.result(c),
+                             target_windage_.result(c),
+                             target_drop_moa_.result(c),
+                             target_windage_moa_.result(c),
                              target_dispersion_.count(),
-                             target_dispersion_.ellipse()};
+                             te,
+                             ellipse_intervals(te, target_dispersion_.count(), c)};
   JsonWriter j(out);
   detail::write_json_object<StatisticsRecord>(j, kStatistics, rec, head.units);
   out += '\n';

@@ -94,10 +94,12 @@ class SampleStatistics {
     std::optional<std::uint64_t> merged;
     UnitSystem units = UnitSystem::si;
     bool shard = true;
+    double confidence = kDefaultConfidence;  // of the intervals (--confidence)
   };
   // One JSON line: name, merged, units, seed, shard, digest, vary, run_samples, then samples,
   // impacts, not_impact, failed, a spread for range, lateral, apex, time_of_flight,
-  // impact_speed, and the dispersion ellipse; with a target plane also on_target, a spread
+  // impact_speed (each with its intervals at head.confidence), and the dispersion ellipse
+  // (with its axes' intervals); with a target plane also on_target, a spread
   // for each target figure and the target's ellipse of (windage, drop).
   void append_json(std::string& out, const Head& head);
 
