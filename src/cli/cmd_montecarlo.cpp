@@ -51,6 +51,7 @@ struct McOptions {
   std::string output;
   unsigned jobs = 0;
   double confidence = kDefaultConfidence;
+  std::vector<std::string> until;
 };
 
 Uncertain parse_uncertain(const std::string& text, bool normal) {
@@ -259,6 +260,8 @@ int merge(const McOptions& o) {
 // A block of consecutive samples: the unit of work of a thread, solved
 // together (traj/batch.hpp: in SIMD lanes where the scenario allows).
 constexpr std::uint64_t kBlock = 256;
+// --until checks its rules after every kUntilBlock samples.
+constexpr std::uint64_t kUntilBlock = 1000;
 struct Draw {
   std::uint64_t first = 0, count = 0;
 };
@@ -276,6 +279,13 @@ int run(const McOptions& o) {
   if (!(o.confidence > 0.0 && o.confidence < 1.0)) {
     throw io::InputError(fmt::format("--confidence {}: expected a probability between 0 and 1 (0.95: 95 %)",
                                      o.confidence));
+  }
+  if (!o.until.empty() && !o.merge.empty()) {
+    throw io::InputError("--until stops a run: it does not apply to --merge (merge the files of a run that stopped)");
+  }
+  if (!o.until.empty() && !o.shard.empty()) {
+    throw io::InputError("--until with --shard: a shard cannot tell when the whole run would stop (run --until "
+                         "unsharded, or give the count it stopped at as --samples to the shards)");
   }
   if (!o.merge.empty()) {
     if (!o.input.files.empty() || o.samples > 0) throw io::InputError("--merge takes only per-sample files");
@@ -308,6 +318,8 @@ int run(const McOptions& o) {
                        "scenario\n", o.samples);
   }
   const io::Scenario& base = varier.base();
+  std::vector<io::StopRule> rules;
+  for (const std::string& u : o.until) rules.push_back(io::parse_stop_rule(u, base.units));
   io::RunIdentity id;
   id.name = base.name;
   id.digest = varier.digest();
@@ -326,11 +338,11 @@ int run(const McOptions& o) {
     if (!json_samples && shard.k == 0) samples_out->write(io::sample_csv_header(paths));
   }
 
-  std::uint64_t next = shard.begin(o.samples);
+  std::uint64_t next = shard.begin(o.samples), end = last;  // the samples [next, end) to draw
   auto produce = [&](Draw& d) {
-    if (next >= last) return false;
+    if (next >= end) return false;
     d.first = next;
-    d.count = std::min(kBlock, last - next);
+    d.count = std::min(kBlock, end - next);
     next += d.count;
     return true;
   };
@@ -376,7 +388,7 @@ int run(const McOptions& o) {
       io::set_sample_result(r, sc, sum);
     }
     out.text.clear();
-    if (samples_out) {
+    if (samples_out && rules.empty()) {  // --until writes them once it knows the run's N
       for (const io::SampleRecord& r : out.recs) {
         if (json_samples) {
           io::append_sample_json(out.text, r, paths, id);
@@ -388,26 +400,69 @@ int run(const McOptions& o) {
   };
   io::SampleStatistics stats(count);
   Progress progress(static_cast<std::size_t>(count));
+  std::vector<io::SampleRecord> held;  // --until with --samples-out: the records, until N is known
   auto consume = [&](Drawn& d) {  // in sample order, so the lines shown are the first failures
     for (std::size_t k = 0; k < d.recs.size(); ++k) {
       if (!d.failed[k].empty()) warnings.failed(d.failed[k]);
       progress.tick();
       stats.add(d.recs[k]);
     }
-    if (samples_out) samples_out->write(d.text);
+    if (!samples_out) return;
+    if (rules.empty()) {
+      samples_out->write(d.text);
+    } else {
+      held.insert(held.end(), std::make_move_iterator(d.recs.begin()), std::make_move_iterator(d.recs.end()));
+    }
   };
-  ordered_parallel<Draw, Drawn>(resolve_jobs(o.jobs), produce, work, consume);
+  const unsigned jobs = resolve_jobs(o.jobs);
+  bool answered = true;
+  if (rules.empty()) {
+    ordered_parallel<Draw, Drawn>(jobs, produce, work, consume);
+  } else {
+    // Fixed blocks of kUntilBlock samples from sample 0: the rules are checked at their ends
+    // only, so a seed stops at the same count with any -j on any machine.
+    answered = false;
+    while (!answered && next < last) {
+      end = std::min(last, next + kUntilBlock);
+      ordered_parallel<Draw, Drawn>(jobs, produce, work, consume);
+      answered = std::all_of(rules.begin(), rules.end(), [&](const io::StopRule& r) {
+        return stats.halfwidth(r, o.confidence) <= r.halfwidth;
+      });
+    }
+  }
   progress.finish();
+  if (!rules.empty()) {
+    id.samples = stats.samples();  // the run's N is the count it stopped at: a --samples N run's
+    for (const io::StopRule& r : rules) {
+      const double h = stats.halfwidth(r, o.confidence);
+      if (h <= r.halfwidth) continue;
+      fmt::print(stderr, "traj: warning: --until {}: the half-width is {} {} after the maximum {} samples "
+                         "(--samples), not <= {} {}\n",
+                 r.text, std::isfinite(h) ? fmt::format("{:.4g}", h) : std::string("undefined"), r.unit,
+                 stats.samples(), fmt::format("{:.4g}", r.halfwidth), r.unit);
+    }
+    std::string text;
+    for (const io::SampleRecord& r : held) {
+      if (json_samples) {
+        io::append_sample_json(text, r, paths, id);
+      } else {
+        io::append_sample_csv(text, r, paths, id);
+      }
+    }
+    if (samples_out) samples_out->write(text);
+  }
 
   std::string out;
   io::SampleStatistics::Head head;
   head.id = id;
   head.units = base.units;
   head.confidence = o.confidence;
+  if (!rules.empty()) head.max_samples = o.samples;
   stats.append_json(out, head);
   stats_out.write(out);
   if (samples_out) samples_out->commit();
   stats_out.commit();
+  if (!answered) return 5;  // the intervals asked for are not there: the warning lines above
   return warnings.exit_code(stats.failed());
 }
 
@@ -436,6 +491,11 @@ Action setup_montecarlo(Command& app) {
                   "Confidence of every statistic's interval (default 0.95): mean (Student t), stddev (chi-square), "
                   "percentiles (order statistics), ellipse axes (normal theory)")
       ->type_name("C");
+  sub->add_option("--until", opt->until,
+                  "FIGURE.STAT=HALFWIDTH: draw blocks of 1000 samples until this interval is narrower (repeatable; "
+                  "--samples is then the maximum; exit 5 if reached first)")
+      ->type_name("STAT=H")
+      ->allow_extra_args(false);
   add_output_option(*sub, opt->output, "Write the statistics");
   add_jobs_option(*sub, opt->jobs);
   add_precision_option(*sub);

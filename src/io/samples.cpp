@@ -402,6 +402,7 @@ constexpr Field<StatisticsRecord> kStatistics[] = {
     {.name = "digest", .get = identity<&RunIdentity::digest>},
     {.name = "vary", .get = identity<&RunIdentity::vary>},
     {.name = "run_samples", .get = identity<&RunIdentity::samples>},
+    {.name = "max_samples", .get = [](const StatisticsRecord& r) { return if_given(r.head.max_samples); }},
     {.name = "samples", .get = [](const StatisticsRecord& r) -> FieldValue { return r.samples; }},
     {.name = "impacts", .get = [](const StatisticsRecord& r) -> FieldValue { return r.impacts; }},
     {.name = "not_impact", .get = [](const StatisticsRecord& r) -> FieldValue { return r.not_impact; }},
@@ -428,7 +429,101 @@ constexpr Field<StatisticsRecord> kStatistics[] = {
     {.name = "target_dispersion", .get = with_target, .group = kTargetDispersion},
 };
 
+// The spreads --until can name, in StopRule::figure's order (SampleStatistics::spread), with the
+// unit the statistics print each in.
+enum class FigureUnit { length, time, speed, small_length, moa };
+struct StopFigure {
+  std::string_view name;
+  FigureUnit unit;
+};
+constexpr StopFigure kStopFigures[] = {
+    {"range", FigureUnit::length},          {"lateral", FigureUnit::length},
+    {"apex", FigureUnit::length},           {"time_of_flight", FigureUnit::time},
+    {"impact_speed", FigureUnit::speed},    {"target_time", FigureUnit::time},
+    {"target_speed", FigureUnit::speed},    {"target_drop", FigureUnit::small_length},
+    {"target_windage", FigureUnit::small_length}, {"target_drop_moa", FigureUnit::moa},
+    {"target_windage_moa", FigureUnit::moa},
+};
+constexpr std::string_view kStopStats[] = {"mean", "stddev", "p05", "p50", "p95"};
+
 }  // namespace
+
+StopRule parse_stop_rule(const std::string& text, UnitSystem u) {
+  const auto fail = [&](const std::string& why) {
+    return InputError(fmt::format("--until {}: {}", text, why));
+  };
+  const std::size_t eq = text.find('=');
+  const std::size_t dot = text.rfind('.', eq);
+  if (eq == std::string::npos || dot == std::string::npos || dot == 0) {
+    throw fail("expected FIGURE.STAT=HALFWIDTH, e.g. range.p50=\"0.5 m\"");
+  }
+  StopRule r;
+  r.text = text;
+  const std::string figure = text.substr(0, dot), stat = text.substr(dot + 1, eq - dot - 1);
+  std::string figures, stats;
+  bool found_figure = false, found_stat = false;
+  for (std::size_t i = 0; i < std::size(kStopFigures); ++i) {
+    figures += fmt::format("{}{}", i ? ", " : "", kStopFigures[i].name);
+    if (kStopFigures[i].name == figure) {
+      r.figure = i;
+      found_figure = true;
+    }
+  }
+  for (std::size_t i = 0; i < std::size(kStopStats); ++i) {
+    stats += fmt::format("{}{}", i ? ", " : "", kStopStats[i]);
+    if (kStopStats[i] == stat) {
+      r.stat = i;
+      found_stat = true;
+    }
+  }
+  if (!found_figure) throw fail(fmt::format("unknown figure \"{}\" (one of {})", one_line(figure), figures));
+  if (!found_stat) throw fail(fmt::format("unknown statistic \"{}\" (one of {})", one_line(stat), stats));
+  const std::string value = text.substr(eq + 1);
+  const std::string where = fmt::format("--until {}", text);
+  const auto q = split_quantity(value);
+  if (!q || !(q->number > 0.0) || !std::isfinite(q->number)) throw fail("the half-width must be a number > 0");
+  switch (kStopFigures[r.figure].unit) {
+    case FigureUnit::length:
+      r.halfwidth = from_si(parse_quantity(value, Dim::length, u, where), Dim::length, u);
+      r.unit = unit_symbol(Dim::length, u);
+      break;
+    case FigureUnit::time:
+      r.halfwidth = parse_quantity(value, Dim::time, u, where);
+      r.unit = unit_symbol(Dim::time, u);
+      break;
+    case FigureUnit::speed:
+      r.halfwidth = from_si(parse_quantity(value, Dim::speed, u, where), Dim::speed, u);
+      r.unit = unit_symbol(Dim::speed, u);
+      break;
+    case FigureUnit::small_length:  // in (English) or cm (SI): a bare number is in those
+      r.halfwidth = q->unit.empty() ? q->number : detail::in_small(parse_quantity(value, Dim::length, u, where), u);
+      r.unit = u == UnitSystem::english ? "in" : "cm";
+      break;
+    case FigureUnit::moa:
+      if (!q->unit.empty() && q->unit != "MOA" && q->unit != "moa") throw fail("the half-width is in MOA");
+      r.halfwidth = q->number;
+      r.unit = "MOA";
+      break;
+  }
+  return r;
+}
+
+SpreadAccumulator* SampleStatistics::spread(std::size_t figure) {
+  SpreadAccumulator* all[] = {&range_,          &lateral_,        &apex_,           &tof_,
+                              &speed_,          &target_time_,    &target_speed_,   &target_drop_,
+                              &target_windage_, &target_drop_moa_, &target_windage_moa_};
+  static_assert(std::size(all) == std::size(kStopFigures));
+  return all[figure];
+}
+
+double SampleStatistics::halfwidth(const StopRule& rule, double confidence) {
+  const Spread s = spread(rule.figure)->result(confidence);
+  const std::pair<double, double> ends[] = {
+      {s.mean_lo, s.mean_hi}, {s.stddev_lo, s.stddev_hi}, {s.p05_lo, s.p05_hi}, {s.p50_lo, s.p50_hi},
+      {s.p95_lo, s.p95_hi}};
+  const auto [lo, hi] = ends[rule.stat];
+  return 0.5 * (hi - lo);  // NaN when an end is
+}
 
 SampleStatistics::SampleStatistics(std::uint64_t expected) {
   const auto n = static_cast<std::size_t>(std::min(expected, kMaxExactSamples));

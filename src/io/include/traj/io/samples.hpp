@@ -74,6 +74,22 @@ SampleRecord parse_sample_json(std::string_view line, const std::string& where, 
 // joined by ';', each number exact (no comma, so a CSV field needs no quotes).
 void append_vary_identity(std::string& out, const std::string& path, bool normal, double a, double b);
 
+// --until FIGURE.STAT=HALFWIDTH: a statistic whose confidence interval must be narrower.
+// FIGURE is a spread of the statistics (range, lateral, apex, time_of_flight, impact_speed,
+// target_time, target_speed, target_drop, target_windage, target_drop_moa,
+// target_windage_moa), STAT one of mean, stddev, p05, p50, p95; HALFWIDTH a bare number in
+// the figure's unit as the statistics print it, or a quantity of its dimension ("0.5 m").
+struct StopRule {
+  std::string text;        // as given, for messages
+  std::size_t figure = 0;  // index into the spreads
+  std::size_t stat = 0;    // mean, stddev, p05, p50, p95
+  double halfwidth = 0.0;  // > 0, in the figure's unit
+  std::string unit;        // the figure's unit ("m", "in", "MOA")
+};
+// Throws InputError naming --until for an unknown figure or statistic, a half-width that is not
+// a positive number, or a unit of another dimension.
+StopRule parse_stop_rule(const std::string& text, UnitSystem u);
+
 // The statistics of a run or a merge, fed the records in sample order:
 // streaming moments, exact percentiles from the values kept (at most
 // kMaxExactSamples samples a run), the dispersion ellipse streamed.
@@ -84,6 +100,9 @@ class SampleStatistics {
   void add(const SampleRecord& r);
   std::uint64_t samples() const { return samples_; }
   std::uint64_t failed() const { return failed_; }
+  // Half the width of the rule's interval at `confidence` over the samples so far (NaN while
+  // an end is undefined: too few values).
+  double halfwidth(const StopRule& rule, double confidence);
 
   // What the statistics' line says before them: the run's identity and units, and a merge's
   // number of files.
@@ -95,6 +114,7 @@ class SampleStatistics {
     UnitSystem units = UnitSystem::si;
     bool shard = true;
     double confidence = kDefaultConfidence;  // of the intervals (--confidence)
+    std::optional<std::uint64_t> max_samples;  // --until: the most samples the run would have drawn
   };
   // One JSON line: name, merged, units, seed, shard, digest, vary, run_samples, then samples,
   // impacts, not_impact, failed, a spread for range, lateral, apex, time_of_flight,
@@ -108,6 +128,7 @@ class SampleStatistics {
   bool has_target_ = false;
   SpreadAccumulator range_, lateral_, apex_, tof_, speed_;
   SpreadAccumulator target_time_, target_speed_, target_drop_, target_windage_, target_drop_moa_, target_windage_moa_;
+  SpreadAccumulator* spread(std::size_t figure);  // in StopRule::figure's order
   DispersionAccumulator dispersion_, target_dispersion_;
 };
 
