@@ -52,6 +52,7 @@ struct McOptions {
   unsigned jobs = 0;
   double confidence = kDefaultConfidence;
   std::vector<std::string> until;
+  std::vector<std::string> hit;
 };
 
 Uncertain parse_uncertain(const std::string& text, bool normal) {
@@ -213,6 +214,7 @@ int merge(const McOptions& o) {
   for (std::size_t i = 0; i < sources.size(); ++i) take(i);
   io::SampleStatistics stats;
   Warnings warnings("samples");  // the error records, as the single run reports them
+  bool zoned = false;  // the zones are read in the first record's units
   std::optional<io::UnitSystem> units;
   std::optional<std::uint64_t> previous;
   while (!heads.empty()) {
@@ -227,6 +229,12 @@ int merge(const McOptions& o) {
     previous = r.sample;
     shards.next_sample(r.sample);
     if (!units) units = r.units;
+    if (!zoned) {
+      std::vector<io::HitZone> zones;
+      for (const std::string& h : o.hit) zones.push_back(io::parse_hit_zone(h, *units));
+      stats.set_zones(std::move(zones));
+      zoned = true;
+    }
     if (r.units != *units) {
       throw io::InputError(fmt::format("{}: units \"{}\" differ from \"{}\"", src.where, io::to_string(r.units),
                                        io::to_string(*units)));
@@ -320,6 +328,13 @@ int run(const McOptions& o) {
   const io::Scenario& base = varier.base();
   std::vector<io::StopRule> rules;
   for (const std::string& u : o.until) rules.push_back(io::parse_stop_rule(u, base.units));
+  std::vector<io::HitZone> zones;
+  for (const std::string& h : o.hit) {
+    zones.push_back(io::parse_hit_zone(h, base.units));
+    if (zones.back().target && !base.problem.target.distance) {
+      throw io::InputError(fmt::format("--hit {}: the scenario has no target plane (give target.distance)", h));
+    }
+  }
   io::RunIdentity id;
   id.name = base.name;
   id.digest = varier.digest();
@@ -399,6 +414,7 @@ int run(const McOptions& o) {
     }
   };
   io::SampleStatistics stats(count);
+  stats.set_zones(zones);
   Progress progress(static_cast<std::size_t>(count));
   std::vector<io::SampleRecord> held;  // --until with --samples-out: the records, until N is known
   auto consume = [&](Drawn& d) {  // in sample order, so the lines shown are the first failures
@@ -491,6 +507,11 @@ Action setup_montecarlo(Command& app) {
                   "Confidence of every statistic's interval (default 0.95): mean (Student t), stddev (chi-square), "
                   "percentiles (order statistics), ellipse axes (normal theory)")
       ->type_name("C");
+  sub->add_option("--hit", opt->hit,
+                  "Fraction of the samples in a zone, with its Wilson interval: target.circle=R, target.rect=W,H, "
+                  "ground.circle=R[@X,Z], ground.polygon=X,Z;X,Z;X,Z... (repeatable)")
+      ->type_name("ZONE")
+      ->allow_extra_args(false);
   sub->add_option("--until", opt->until,
                   "FIGURE.STAT=HALFWIDTH: draw blocks of 1000 samples until this interval is narrower (repeatable; "
                   "--samples is then the maximum; exit 5 if reached first)")

@@ -286,7 +286,35 @@ struct StatisticsRecord {
   long target_count;
   Ellipse te;  // of (windage, drop) on the target plane
   EllipseIntervals tei;
+  const std::vector<HitZone>& zones;
+  const std::vector<std::uint64_t>& hits;
+  std::uint64_t valid;  // the samples that were valid draws: the hits' denominator
 };
+
+// The zones' fractions hit, each with its Wilson score interval at the record's confidence.
+void write_hits(JsonWriter& j, const StatisticsRecord& r) {
+  const double z = std::sqrt(chi_square_quantile(r.head.confidence, 1.0));  // the normal quantile (1 + c) / 2
+  j.begin_array();
+  for (std::size_t i = 0; i < r.zones.size(); ++i) {
+    const double n = static_cast<double>(r.valid), k = static_cast<double>(r.hits[i]);
+    j.begin_object();
+    j.key("zone").value(r.zones[i].text);
+    j.key("hits").value(r.hits[i]);
+    j.key("samples").value(r.valid);
+    if (r.valid == 0) {
+      j.key("fraction").value(nullptr).key("fraction_lo").value(nullptr).key("fraction_hi").value(nullptr);
+    } else {
+      const double p = k / n, z2 = z * z;
+      const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
+      const double half = z / (1.0 + z2 / n) * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
+      j.key("fraction").value(p);
+      j.key("fraction_lo").value(std::max(0.0, centre - half));
+      j.key("fraction_hi").value(std::min(1.0, centre + half));
+    }
+    j.end_object();
+  }
+  j.end_array();
+}
 
 // An end of an ellipse axis' interval (ellipse_intervals: normal theory, chi-square).
 template <EllipseIntervals StatisticsRecord::*E, Interval EllipseIntervals::*A, double Interval::*End>
@@ -427,6 +455,13 @@ constexpr Field<StatisticsRecord> kStatistics[] = {
     {.name = "target_drop_moa", .get = with_target, .group = kSpread<&StatisticsRecord::target_drop_moa>},
     {.name = "target_windage_moa", .get = with_target, .group = kSpread<&StatisticsRecord::target_windage_moa>},
     {.name = "target_dispersion", .get = with_target, .group = kTargetDispersion},
+    // --hit: the fraction of the samples in each zone.
+    {.name = "hits",
+     .get = [](const StatisticsRecord& r) -> FieldValue {
+       if (r.zones.empty()) return Omitted{};
+       return true;
+     },
+     .list = write_hits},
 };
 
 // The spreads --until can name, in StopRule::figure's order (SampleStatistics::spread), with the
@@ -508,6 +543,91 @@ StopRule parse_stop_rule(const std::string& text, UnitSystem u) {
   return r;
 }
 
+HitZone parse_hit_zone(const std::string& text, UnitSystem u) {
+  const auto fail = [&](const std::string& why) { return InputError(fmt::format("--hit {}: {}", text, why)); };
+  const std::size_t eq = text.find('=');
+  const std::string kind = text.substr(0, eq == std::string::npos ? text.size() : eq);
+  HitZone z;
+  z.text = text;
+  if (kind == "target.circle" || kind == "target.rect") {
+    z.target = true;
+  } else if (kind != "ground.circle" && kind != "ground.polygon") {
+    throw fail("expected target.circle=R, target.rect=W,H, ground.circle=R[@X,Z] or ground.polygon=X,Z;X,Z;X,Z...");
+  }
+  if (eq == std::string::npos) throw fail("expected its size after '='");
+  const std::string where = fmt::format("--hit {}", text);
+  // A length: bare in in or cm on the target plane, in the scenario's unit on the ground.
+  const auto length = [&](std::string v) {
+    while (!v.empty() && v.front() == ' ') v.erase(v.begin());
+    const auto q = split_quantity(v);
+    if (!q) throw fail(fmt::format("\"{}\": expected a length", one_line(v)));
+    if (z.target) return q->unit.empty() ? q->number : detail::in_small(parse_quantity(v, Dim::length, u, where), u);
+    return from_si(parse_quantity(v, Dim::length, u, where), Dim::length, u);
+  };
+  const auto positive = [&](double v, const char* what) {
+    if (!(v > 0.0)) throw fail(fmt::format("the {} must be > 0", what));
+    return v;
+  };
+  const auto pair = [&](const std::string& v, double& a, double& b) {
+    const std::size_t comma = v.find(',');
+    if (comma == std::string::npos) throw fail(fmt::format("\"{}\": expected two values A,B", one_line(v)));
+    a = length(v.substr(0, comma));
+    b = length(v.substr(comma + 1));
+  };
+  const std::string value = text.substr(eq + 1);
+  if (kind == "target.circle") {
+    z.radius = positive(length(value), "radius");
+  } else if (kind == "target.rect") {
+    z.shape = HitZone::Shape::rect;
+    pair(value, z.width, z.height);
+    positive(z.width, "width");
+    positive(z.height, "height");
+  } else if (kind == "ground.circle") {
+    const std::size_t at = value.find('@');
+    z.radius = positive(length(value.substr(0, at)), "radius");
+    if (at != std::string::npos) pair(value.substr(at + 1), z.cx, z.cz);
+  } else {
+    z.shape = HitZone::Shape::polygon;
+    std::size_t from = 0;
+    for (;;) {
+      const std::size_t semi = value.find(';', from);
+      double x = 0.0, zz = 0.0;
+      pair(value.substr(from, semi == std::string::npos ? std::string::npos : semi - from), x, zz);
+      z.vertices.emplace_back(x, zz);
+      if (semi == std::string::npos) break;
+      from = semi + 1;
+    }
+    if (z.vertices.size() < 3) throw fail("a polygon needs at least 3 vertices X,Z separated by ';'");
+  }
+  return z;
+}
+
+bool in_zone(const HitZone& zone, const SampleRecord& r) {
+  if (!r.status) return false;
+  if (zone.target) {
+    if (*r.status != Status::target) return false;
+    const double w = r.target_windage, d = r.target_drop;  // from the point of aim
+    if (!std::isfinite(w) || !std::isfinite(d)) return false;
+    if (zone.shape == HitZone::Shape::circle) return w * w + d * d <= zone.radius * zone.radius;
+    return std::fabs(w) <= 0.5 * zone.width && std::fabs(d) <= 0.5 * zone.height;
+  }
+  if (*r.status != Status::impact) return false;
+  const double x = r.impact_x, z = r.impact_z;
+  if (!std::isfinite(x) || !std::isfinite(z)) return false;
+  if (zone.shape == HitZone::Shape::circle) {
+    return (x - zone.cx) * (x - zone.cx) + (z - zone.cz) * (z - zone.cz) <= zone.radius * zone.radius;
+  }
+  // Even-odd rule: a ray from (x, z) toward +x crosses the polygon's edges an odd number of times.
+  bool inside = false;
+  const auto& v = zone.vertices;
+  for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
+    const auto [xi, zi] = v[i];
+    const auto [xj, zj] = v[j];
+    if ((zi > z) != (zj > z) && x < xi + (z - zi) * (xj - xi) / (zj - zi)) inside = !inside;
+  }
+  return inside;
+}
+
 SpreadAccumulator* SampleStatistics::spread(std::size_t figure) {
   SpreadAccumulator* all[] = {&range_,          &lateral_,        &apex_,           &tof_,
                               &speed_,          &target_time_,    &target_speed_,   &target_drop_,
@@ -530,12 +650,18 @@ SampleStatistics::SampleStatistics(std::uint64_t expected) {
   for (SpreadAccumulator* a : {&range_, &lateral_, &apex_, &tof_, &speed_}) a->reserve(n);
 }
 
+void SampleStatistics::set_zones(std::vector<HitZone> zones) {
+  zones_ = std::move(zones);
+  hits_.assign(zones_.size(), 0);
+}
+
 void SampleStatistics::add(const SampleRecord& r) {
   ++samples_;
   if (!r.status) {
     ++failed_;
     return;
   }
+  for (std::size_t i = 0; i < zones_.size(); ++i) hits_[i] += in_zone(zones_[i], r);
   // Absent values (NaN: no apex for a shot that never rises) are left out of their statistic.
   const auto put = [](SpreadAccumulator& a, double v) {
     if (std::isfinite(v)) a.add(v);
@@ -595,7 +721,10 @@ void SampleStatistics::append_json(std::string& out, const Head& head) {
                              target_windage_moa_.result(c),
                              target_dispersion_.count(),
                              te,
-                             ellipse_intervals(te, target_dispersion_.count(), c)};
+                             ellipse_intervals(te, target_dispersion_.count(), c),
+                             zones_,
+                             hits_,
+                             samples_ - failed_};
   JsonWriter j(out);
   detail::write_json_object<StatisticsRecord>(j, kStatistics, rec, head.units);
   out += '\n';

@@ -90,6 +90,30 @@ struct StopRule {
 // a positive number, or a unit of another dimension.
 StopRule parse_stop_rule(const std::string& text, UnitSystem u);
 
+// --hit ZONE: a region a sample's hit falls in or not, and the fraction of the samples that do.
+//   target.circle=R        on the target plane (target.distance), radius R around the point of aim
+//   target.rect=W,H        on the target plane, W wide and H high, centred on the point of aim
+//   ground.circle=R[@X,Z]  on the ground, radius R around the impact offset (X, Z) from the
+//                          launch point (default the launch point itself)
+//   ground.polygon=X,Z;X,Z;X,Z...  on the ground, the polygon of those offsets (>= 3, even-odd rule)
+// Bare numbers are in the unit the statistics print the coordinates in: in or cm on the target
+// plane (as target_drop, target_windage), the scenario's m or ft on the ground (impact_x,
+// impact_z); any length unit may be given ("5 in", "0.3 km").
+struct HitZone {
+  std::string text;  // as given
+  bool target = false;  // the target plane; else the ground
+  enum class Shape { circle, rect, polygon } shape = Shape::circle;
+  double radius = 0.0, width = 0.0, height = 0.0;
+  double cx = 0.0, cz = 0.0;  // a ground circle's centre
+  std::vector<std::pair<double, double>> vertices;  // a polygon's (x, z)
+};
+// Throws InputError naming --hit for an unknown zone, a size that is not > 0, or a polygon of
+// fewer than 3 vertices.
+HitZone parse_hit_zone(const std::string& text, UnitSystem u);
+// Whether the sample's hit (on the target plane, or its impact on the ground) is in the zone; a
+// sample that did not reach the zone's plane misses it.
+bool in_zone(const HitZone& zone, const SampleRecord& r);
+
 // The statistics of a run or a merge, fed the records in sample order:
 // streaming moments, exact percentiles from the values kept (at most
 // kMaxExactSamples samples a run), the dispersion ellipse streamed.
@@ -97,6 +121,8 @@ StopRule parse_stop_rule(const std::string& text, UnitSystem u);
 class SampleStatistics {
  public:
   explicit SampleStatistics(std::uint64_t expected = 0);
+  // The --hit zones whose fraction hit the statistics report (before the first add).
+  void set_zones(std::vector<HitZone> zones);
   void add(const SampleRecord& r);
   std::uint64_t samples() const { return samples_; }
   std::uint64_t failed() const { return failed_; }
@@ -129,6 +155,8 @@ class SampleStatistics {
   SpreadAccumulator range_, lateral_, apex_, tof_, speed_;
   SpreadAccumulator target_time_, target_speed_, target_drop_, target_windage_, target_drop_moa_, target_windage_moa_;
   SpreadAccumulator* spread(std::size_t figure);  // in StopRule::figure's order
+  std::vector<HitZone> zones_;
+  std::vector<std::uint64_t> hits_;  // of each zone
   DispersionAccumulator dispersion_, target_dispersion_;
 };
 
