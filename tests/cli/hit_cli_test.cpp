@@ -22,7 +22,9 @@ constexpr double kV0 = 50.0, kSd = 0.5, kGravity = 9.8;  // the book's default g
 constexpr double kPi = 3.14159265358979323846;
 
 std::string vacuum_scenario() {
-  const std::filesystem::path p = std::filesystem::temp_directory_path() / "traj_hit_vacuum.json";
+  // One file per test: ctest runs the tests of this file in parallel processes.
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::filesystem::path p = std::filesystem::temp_directory_path() / ("traj_hit_vacuum_" + test + ".json");
   std::ofstream(p) << R"({"name":"vacuum","launch":{"speed":50,"angle":30}})";
   return p.string();
 }
