@@ -18,6 +18,11 @@ inline constexpr std::uint64_t kMaxExactSamples = 10'000'000;
 
 inline constexpr double kUndefined = std::numeric_limits<double>::quiet_NaN();
 
+// A confidence interval; NaN ends where undefined.
+struct Interval {
+  double lo = kUndefined, hi = kUndefined;
+};
+
 // The confidence of the statistics' intervals unless --confidence says otherwise.
 inline constexpr double kDefaultConfidence = 0.95;
 
@@ -66,9 +71,6 @@ RankInterval order_statistic_interval(std::uint64_t n, double q, double confiden
 
 // The central interval [mean - t s / sqrt(n), mean + t s / sqrt(n)], t the Student t
 // quantile (1 + confidence) / 2 with n - 1 degrees of freedom; NaN for n < 2.
-struct Interval {
-  double lo = kUndefined, hi = kUndefined;
-};
 Interval mean_interval(double mean, double stddev, long n, double confidence);
 // s sqrt((n - 1) / chi2_{(1 + c) / 2}) to s sqrt((n - 1) / chi2_{(1 - c) / 2}), n - 1 degrees
 // of freedom (exact for normal values); NaN for n < 2.
@@ -100,6 +102,11 @@ class SpreadAccumulator {
   // Selects the order statistics from the kept values (order-free: the percentiles do not
   // depend on the order added); the intervals at `confidence` in (0, 1).
   Spread result(double confidence = kDefaultConfidence);
+  // Only the interval of the mean, the stddev, or the q-quantile (result()'s, for a stopping
+  // rule checked often: O(1) for the moments, two selections for a quantile).
+  Interval mean_interval(double confidence) const;
+  Interval stddev_interval(double confidence) const;
+  Interval quantile_interval(double q, double confidence);
 
  private:
   Moments moments_;

@@ -440,7 +440,8 @@ int run(const McOptions& o) {
     answered = false;
     while (!answered && next < last) {
       end = std::min(last, next + kUntilBlock);
-      ordered_parallel<Draw, Drawn>(jobs, produce, work, consume);
+      // A chunk per draw: the block's four draws of kBlock samples spread over the threads.
+      ordered_parallel<Draw, Drawn>(jobs, produce, work, consume, 1);
       answered = std::all_of(rules.begin(), rules.end(), [&](const io::StopRule& r) {
         return stats.halfwidth(r, o.confidence) <= r.halfwidth;
       });

@@ -38,8 +38,8 @@ Spread SpreadAccumulator::result(double confidence) {
   s.stddev = std::sqrt(moments_.variance());
   s.min = moments_.min();
   s.max = moments_.max();
-  const Interval m = mean_interval(s.mean, s.stddev, s.count, confidence);
-  const Interval sd = stddev_interval(s.stddev, s.count, confidence);
+  const Interval m = traj::mean_interval(s.mean, s.stddev, s.count, confidence);
+  const Interval sd = traj::stddev_interval(s.stddev, s.count, confidence);
   s.mean_lo = m.lo;
   s.mean_hi = m.hi;
   s.stddev_lo = sd.lo;
@@ -88,6 +88,30 @@ Spread SpreadAccumulator::result(double confidence) {
     if (p.ranks.hi > 0) s.*p.hi = order(p.ranks.hi - 1);
   }
   return s;
+}
+
+Interval SpreadAccumulator::mean_interval(double confidence) const {
+  return traj::mean_interval(moments_.mean(), std::sqrt(moments_.variance()), moments_.count(), confidence);
+}
+
+Interval SpreadAccumulator::stddev_interval(double confidence) const {
+  return traj::stddev_interval(std::sqrt(moments_.variance()), moments_.count(), confidence);
+}
+
+Interval SpreadAccumulator::quantile_interval(double q, double confidence) {
+  Interval out;
+  const RankInterval r = order_statistic_interval(kept_.size(), q, confidence);
+  if (r.lo > 0) {
+    std::nth_element(kept_.begin(), kept_.begin() + static_cast<std::ptrdiff_t>(r.lo - 1), kept_.end());
+    out.lo = kept_[r.lo - 1];
+  }
+  if (r.hi > 0) {
+    const std::size_t from = r.lo > 0 ? r.lo : 0;  // everything from r.lo on is >= out.lo
+    std::nth_element(kept_.begin() + static_cast<std::ptrdiff_t>(from),
+                     kept_.begin() + static_cast<std::ptrdiff_t>(r.hi - 1), kept_.end());
+    out.hi = kept_[r.hi - 1];
+  }
+  return out;
 }
 
 double percentile(const std::vector<double>& sorted, double q) {

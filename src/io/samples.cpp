@@ -637,12 +637,12 @@ SpreadAccumulator* SampleStatistics::spread(std::size_t figure) {
 }
 
 double SampleStatistics::halfwidth(const StopRule& rule, double confidence) {
-  const Spread s = spread(rule.figure)->result(confidence);
-  const std::pair<double, double> ends[] = {
-      {s.mean_lo, s.mean_hi}, {s.stddev_lo, s.stddev_hi}, {s.p05_lo, s.p05_hi}, {s.p50_lo, s.p50_hi},
-      {s.p95_lo, s.p95_hi}};
-  const auto [lo, hi] = ends[rule.stat];
-  return 0.5 * (hi - lo);  // NaN when an end is
+  SpreadAccumulator& a = *spread(rule.figure);
+  constexpr double kQuantiles[] = {0.0, 0.0, 0.05, 0.50, 0.95};  // of p05, p50, p95 (kStopStats)
+  const Interval i = rule.stat == 0   ? a.mean_interval(confidence)
+                     : rule.stat == 1 ? a.stddev_interval(confidence)
+                                      : a.quantile_interval(kQuantiles[rule.stat], confidence);
+  return 0.5 * (i.hi - i.lo);  // NaN when an end is
 }
 
 SampleStatistics::SampleStatistics(std::uint64_t expected) {
