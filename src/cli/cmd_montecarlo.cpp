@@ -53,6 +53,7 @@ struct McOptions {
   double confidence = kDefaultConfidence;
   std::vector<std::string> until;
   std::vector<std::string> hit;
+  bool sensitivity = false;
 };
 
 Uncertain parse_uncertain(const std::string& text, bool normal) {
@@ -310,9 +311,24 @@ int run(const McOptions& o) {
     paths.push_back(u.path);
     what.push_back(u.what);
   }
+  if (o.sensitivity) {
+    if (params.empty()) throw io::InputError("--sensitivity: give the inputs to vary (--vary-normal, --vary-uniform)");
+    const char* other = !o.shard.empty()        ? "--shard"
+                        : !o.until.empty()      ? "--until"
+                        : !o.hit.empty()        ? "--hit"
+                        : !o.samples_out.empty() ? "--samples-out"
+                                                 : nullptr;
+    if (other) throw io::InputError(fmt::format("--sensitivity does not take {}", other));
+  }
+  // --sensitivity: N (k + 2) evaluations (Saltelli's design).
+  const std::uint64_t runs = o.sensitivity ? o.samples * (params.size() + 2) : o.samples;
+  if (o.sensitivity && (runs / (params.size() + 2) != o.samples || runs > kMaxExactSamples)) {
+    throw io::InputError(fmt::format("--sensitivity --samples {}: {} x ({} inputs + 2) runs, more than the {} kept",
+                                     o.samples, o.samples, params.size(), kMaxExactSamples));
+  }
   const Shard shard = parse_shard(o.shard);
-  const std::uint64_t last = shard.end(o.samples);
-  const std::uint64_t count = last - shard.begin(o.samples);
+  const std::uint64_t last = o.sensitivity ? runs : shard.end(o.samples);
+  const std::uint64_t count = last - (o.sensitivity ? 0 : shard.begin(o.samples));
   // Percentiles are exact: every sample's values are kept. Refused before the first sample.
   if (count > kMaxExactSamples) {
     throw io::InputError(fmt::format("--samples {}: {} samples in this run, more than the {} whose values are kept "
@@ -353,7 +369,7 @@ int run(const McOptions& o) {
     if (!json_samples && shard.k == 0) samples_out->write(io::sample_csv_header(paths));
   }
 
-  std::uint64_t next = shard.begin(o.samples), end = last;  // the samples [next, end) to draw
+  std::uint64_t next = o.sensitivity ? 0 : shard.begin(o.samples), end = last;  // the samples [next, end) to draw
   auto produce = [&](Draw& d) {
     if (next >= end) return false;
     d.first = next;
@@ -378,9 +394,18 @@ int run(const McOptions& o) {
       r.units = base.units;
       r.values.resize(params.size());
       for (std::size_t p = 0; p < params.size(); ++p) {
+        // The plain run: parameter p of sample i from (seed, i, p). --sensitivity: evaluation
+        // e is row j = e % N of matrix e / N (A, B, AB_0, ...); A's rows are the plain run's
+        // samples, B's draw parameter p as parameter k + p, and AB_i takes column i from B.
+        std::uint64_t row = r.sample, stream = p;
+        if (o.sensitivity) {
+          const std::uint64_t m = r.sample / o.samples;
+          row = r.sample % o.samples;
+          if (m == 1 || m == 2 + p) stream = params.size() + p;
+        }
         const Uncertain& u = params[p];
-        r.values[p] = u.normal ? u.a + u.b * counter_normal(o.seed, r.sample, p)
-                               : u.a + (u.b - u.a) * (counter_uniform(o.seed, r.sample, 2 * p) - 0x1.0p-53);
+        r.values[p] = u.normal ? u.a + u.b * counter_normal(o.seed, row, stream)
+                               : u.a + (u.b - u.a) * (counter_uniform(o.seed, row, 2 * stream) - 0x1.0p-53);
       }
       r.error.clear();
       try {
@@ -417,7 +442,17 @@ int run(const McOptions& o) {
   stats.set_zones(zones);
   Progress progress(static_cast<std::size_t>(count));
   std::vector<io::SampleRecord> held;  // --until with --samples-out: the records, until N is known
+  std::vector<io::SampleRecord> evaluations;  // --sensitivity's, in order
   auto consume = [&](Drawn& d) {  // in sample order, so the lines shown are the first failures
+    if (o.sensitivity) {
+      for (std::size_t k = 0; k < d.recs.size(); ++k) {
+        if (!d.failed[k].empty()) warnings.failed(d.failed[k]);
+        progress.tick();
+      }
+      evaluations.insert(evaluations.end(), std::make_move_iterator(d.recs.begin()),
+                         std::make_move_iterator(d.recs.end()));
+      return;
+    }
     for (std::size_t k = 0; k < d.recs.size(); ++k) {
       if (!d.failed[k].empty()) warnings.failed(d.failed[k]);
       progress.tick();
@@ -448,6 +483,15 @@ int run(const McOptions& o) {
     }
   }
   progress.finish();
+  if (o.sensitivity) {
+    std::string text;
+    io::append_sensitivity_json(text, id, base.units, o.confidence, paths, evaluations, o.samples);
+    stats_out.write(text);
+    stats_out.commit();
+    std::size_t failed = 0;
+    for (const io::SampleRecord& r : evaluations) failed += !r.status;
+    return warnings.exit_code(failed);
+  }
   if (!rules.empty()) {
     id.samples = stats.samples();  // the run's N is the count it stopped at: a --samples N run's
     for (const io::StopRule& r : rules) {
@@ -513,6 +557,9 @@ Action setup_montecarlo(Command& app) {
                   "ground.circle=R[@X,Z], ground.polygon=X,Z;X,Z;X,Z... (repeatable)")
       ->type_name("ZONE")
       ->allow_extra_args(false);
+  sub->add_flag("--sensitivity", opt->sensitivity,
+               "Sobol' indices of each varied input for each figure (Saltelli's design, N (k + 2) runs; Jansen "
+               "estimators; bootstrap intervals)");
   sub->add_option("--until", opt->until,
                   "FIGURE.STAT=HALFWIDTH: draw blocks of 1000 samples until this interval is narrower (repeatable; "
                   "--samples is then the maximum; exit 5 if reached first)")

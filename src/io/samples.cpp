@@ -16,6 +16,7 @@
 #include "scenario_detail.hpp"
 #include "traj/io/error.hpp"
 #include "traj/io/writers.hpp"
+#include "traj/sensitivity.hpp"
 
 namespace traj::io {
 
@@ -727,6 +728,107 @@ void SampleStatistics::append_json(std::string& out, const Head& head) {
                              samples_ - failed_};
   JsonWriter j(out);
   detail::write_json_object<StatisticsRecord>(j, kStatistics, rec, head.units);
+  out += '\n';
+}
+
+}  // namespace traj::io
+
+namespace traj::io {
+
+namespace {
+
+struct SensitivityRow {
+  std::string_view output, input;
+  std::uint64_t rows = 0;
+  double variance = kUndefined;
+  SensitivityIndex index;
+};
+struct SensitivityRecord {
+  const RunIdentity& id;
+  UnitSystem units;
+  double confidence;
+  std::uint64_t n, runs, failed;
+  std::vector<SensitivityRow> rows;
+};
+
+void write_sensitivity(JsonWriter& j, const SensitivityRecord& r) {
+  j.begin_array();
+  for (const SensitivityRow& row : r.rows) {
+    j.begin_object();
+    j.key("output").value(row.output);
+    j.key("input").value(row.input);
+    j.key("rows").value(row.rows);
+    j.key("variance").value(row.variance);
+    j.key("first").value(row.index.first);
+    j.key("first_lo").value(row.index.first_ci.lo);
+    j.key("first_hi").value(row.index.first_ci.hi);
+    j.key("total").value(row.index.total);
+    j.key("total_lo").value(row.index.total_ci.lo);
+    j.key("total_hi").value(row.index.total_ci.hi);
+    j.end_object();
+  }
+  j.end_array();
+}
+
+constexpr Field<SensitivityRecord> kSensitivity[] = {
+    {.name = "name", .get = [](const SensitivityRecord& r) -> FieldValue { return std::string_view(r.id.name); }},
+    {.name = "units", .get = [](const SensitivityRecord& r) -> FieldValue { return to_string(r.units); }},
+    {.name = "seed", .get = [](const SensitivityRecord& r) -> FieldValue { return r.id.seed; }},
+    {.name = "digest", .get = [](const SensitivityRecord& r) -> FieldValue { return std::string_view(r.id.digest); }},
+    {.name = "vary", .get = [](const SensitivityRecord& r) -> FieldValue { return std::string_view(r.id.vary); }},
+    {.name = "samples", .get = [](const SensitivityRecord& r) -> FieldValue { return r.n; }},
+    {.name = "runs", .get = [](const SensitivityRecord& r) -> FieldValue { return r.runs; }},
+    {.name = "failed", .get = [](const SensitivityRecord& r) -> FieldValue { return r.failed; }},
+    {.name = "confidence", .get = [](const SensitivityRecord& r) -> FieldValue { return r.confidence; }},
+    {.name = "bootstrap", .get = [](const SensitivityRecord&) -> FieldValue { return std::int64_t{kBootstrapResamples}; }},
+    {.name = "sensitivity", .list = write_sensitivity},
+};
+
+}  // namespace
+
+void append_sensitivity_json(std::string& out, const RunIdentity& id, UnitSystem units, double confidence,
+                             const std::vector<std::string>& paths, const std::vector<SampleRecord>& evaluations,
+                             std::uint64_t n) {
+  const std::size_t k = paths.size();
+  SensitivityRecord rec{id, units, confidence, n, evaluations.size(), 0, {}};
+  bool target = false;
+  for (const SampleRecord& r : evaluations) {
+    rec.failed += !r.status;
+    target = target || r.has_target;
+  }
+  std::vector<Figure> figures(kFigures.begin(), kFigures.end());
+  if (target) figures.insert(figures.end(), kTargetFigures.begin(), kTargetFigures.end());
+  for (const Figure& f : figures) {
+    // The rows whose k + 2 runs all have the figure.
+    std::vector<double> fa, fb;
+    std::vector<std::vector<double>> fab(k);
+    for (std::uint64_t j = 0; j < n; ++j) {
+      const auto at = [&](std::uint64_t m) {
+        const SampleRecord& r = evaluations[static_cast<std::size_t>(m * n + j)];
+        return r.status ? r.*f.member : kUndefined;
+      };
+      bool all = true;
+      for (std::uint64_t m = 0; m < k + 2; ++m) all = all && std::isfinite(at(m));
+      if (!all) continue;
+      fa.push_back(at(0));
+      fb.push_back(at(1));
+      for (std::size_t i = 0; i < k; ++i) fab[i].push_back(at(2 + i));
+    }
+    Moments m;
+    for (std::size_t j = 0; j < fa.size(); ++j) {
+      m.add(fa[j]);
+      m.add(fb[j]);
+    }
+    // A figure that does not vary (lateral of a shot in a plane) has no indices: null.
+    const bool varies = m.variance() > 0.0;
+    const std::vector<SensitivityIndex> s =
+        varies ? sobol_indices(fa, fb, fab, confidence, id.seed) : std::vector<SensitivityIndex>(k);
+    for (std::size_t i = 0; i < k; ++i) {
+      rec.rows.push_back({f.name, paths[i], fa.size(), m.variance(), s[i]});
+    }
+  }
+  JsonWriter j(out);
+  detail::write_json_object<SensitivityRecord>(j, kSensitivity, rec, units);
   out += '\n';
 }
 

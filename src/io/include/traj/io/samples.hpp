@@ -114,6 +114,17 @@ HitZone parse_hit_zone(const std::string& text, UnitSystem u);
 // sample that did not reach the zone's plane misses it.
 bool in_zone(const HitZone& zone, const SampleRecord& r);
 
+// --sensitivity: one JSON line, the run's identity, then `sensitivity`, a list of
+// {output, input, rows, variance, first, first_lo, first_hi, total, total_lo, total_hi}: each
+// varied input's first-order and total Sobol' index for each figure of the samples (the Jansen
+// estimators, traj/sensitivity.hpp), with bootstrap intervals at `confidence`. `evaluations`
+// are the N (k + 2) runs of Saltelli's design in order: A's N rows, B's, then AB_i's for each
+// input i. A row whose figure is absent (a failed draw, no impact) in any of its k + 2 runs is
+// left out of that figure's indices (`rows` counts those kept).
+void append_sensitivity_json(std::string& out, const RunIdentity& id, UnitSystem units, double confidence,
+                             const std::vector<std::string>& paths, const std::vector<SampleRecord>& evaluations,
+                             std::uint64_t n);
+
 // The statistics of a run or a merge, fed the records in sample order:
 // streaming moments, exact percentiles from the values kept (at most
 // kMaxExactSamples samples a run), the dispersion ellipse streamed.
