@@ -25,6 +25,7 @@
 #include "traj/io/samples.hpp"
 #include "traj/io/writers.hpp"
 #include "traj/batch.hpp"
+#include "traj/designs.hpp"
 #include "traj/random.hpp"
 #include "traj/stats.hpp"
 #include "vary.hpp"
@@ -54,6 +55,7 @@ struct McOptions {
   std::vector<std::string> until;
   std::vector<std::string> hit;
   bool sensitivity = false;
+  std::string sampler = "random";
 };
 
 Uncertain parse_uncertain(const std::string& text, bool normal) {
@@ -311,6 +313,12 @@ int run(const McOptions& o) {
     paths.push_back(u.path);
     what.push_back(u.what);
   }
+  const bool lhs = o.sampler == "lhs";
+  if (lhs && (o.sensitivity || !o.until.empty())) {
+    throw io::InputError(fmt::format("--sampler lhs does not take {}: its strata are those of the whole --samples "
+                                     "(a stopped or rearranged run is no Latin hypercube)",
+                                     o.sensitivity ? "--sensitivity" : "--until"));
+  }
   if (o.sensitivity) {
     if (params.empty()) throw io::InputError("--sensitivity: give the inputs to vary (--vary-normal, --vary-uniform)");
     const char* other = !o.shard.empty()        ? "--shard"
@@ -356,6 +364,9 @@ int run(const McOptions& o) {
   id.digest = varier.digest();
   id.seed = o.seed;
   for (const Uncertain& u : params) io::append_vary_identity(id.vary, u.path, u.normal, u.a, u.b);
+  if (lhs) id.vary = "lhs:" + id.vary;  // another design: other samples (the default's identity is as before)
+  std::optional<LatinHypercube> hypercube;
+  if (lhs) hypercube.emplace(o.seed, o.samples, params.size());
   id.samples = o.samples;
   id.shard_k = shard.k;
   id.shard_m = shard.m;
@@ -404,6 +415,11 @@ int run(const McOptions& o) {
           if (m == 1 || m == 2 + p) stream = params.size() + p;
         }
         const Uncertain& u = params[p];
+        if (hypercube) {  // the inverse CDF of the sample's stratified uniform
+          const double q = hypercube->uniform(r.sample, p);
+          r.values[p] = u.normal ? u.a + u.b * normal_quantile(q) : u.a + (u.b - u.a) * q;
+          continue;
+        }
         r.values[p] = u.normal ? u.a + u.b * counter_normal(o.seed, row, stream)
                                : u.a + (u.b - u.a) * (counter_uniform(o.seed, row, 2 * stream) - 0x1.0p-53);
       }
@@ -557,6 +573,9 @@ Action setup_montecarlo(Command& app) {
                   "ground.circle=R[@X,Z], ground.polygon=X,Z;X,Z;X,Z... (repeatable)")
       ->type_name("ZONE")
       ->allow_extra_args(false);
+  sub->add_option("--sampler", opt->sampler,
+                  "random (independent draws; default) or lhs (Latin hypercube over the whole --samples)")
+      ->check(one_of({"random", "lhs"}));
   sub->add_flag("--sensitivity", opt->sensitivity,
                "Sobol' indices of each varied input for each figure (Saltelli's design, N (k + 2) runs; Jansen "
                "estimators; bootstrap intervals)");

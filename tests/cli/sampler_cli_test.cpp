@@ -1,0 +1,107 @@
+// montecarlo --sampler lhs: a Latin hypercube over the whole --samples. Its mean agrees with
+// the independent draws' within their interval and is closer to the closed-form mean; its
+// shards merge to the single run; it refuses what would break its strata.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "run_traj.hpp"
+
+namespace traj::test {
+namespace {
+
+using json = nlohmann::json;
+
+std::string vacuum_scenario() {
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::filesystem::path p = std::filesystem::temp_directory_path() / ("traj_sampler_" + test + ".json");
+  std::ofstream(p) << R"({"name":"vacuum","launch":{"speed":50,"angle":30}})";
+  return p.string();
+}
+
+json range_of(const std::string& sampler, int seed, const std::string& samples) {
+  const RunResult r = run_traj({"montecarlo", vacuum_scenario(), "--samples", samples, "--seed", std::to_string(seed),
+                                "--sampler", sampler, "--vary-normal", "launch.speed=50,0.5"});
+  EXPECT_EQ(r.rc, 0) << r.err;
+  return json::parse(r.out)["range"];
+}
+
+TEST(SamplerCliTest, LatinHypercubeMeanIsCloserToTheClosedForm) {
+  // E[R] = R0 (1 + sd^2 / v0^2), R0 = v0^2 sin(60 deg) / g (g = 9.8, the book's).
+  const double truth = 2500.0 * std::sin(3.14159265358979323846 / 3.0) / 9.8 * (1.0 + 0.25 / 2500.0);
+  double random2 = 0.0, lhs2 = 0.0;
+  int inside = 0;
+  constexpr int kSeeds = 20;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const json a = range_of("random", seed, "200"), b = range_of("lhs", seed, "200");
+    random2 += std::pow(a["mean"].get<double>() - truth, 2);
+    lhs2 += std::pow(b["mean"].get<double>() - truth, 2);
+    // The same mean: within the independent draws' 95 % interval (counted below).
+    inside += a["mean_lo"].get<double>() <= b["mean"].get<double>() && b["mean"].get<double>() <= a["mean_hi"].get<double>();
+  }
+  const double random_rms = std::sqrt(random2 / kSeeds), lhs_rms = std::sqrt(lhs2 / kSeeds);
+  std::printf("rms error of the mean over %d seeds, 200 samples: random %.4g m, lhs %.4g m\n", kSeeds, random_rms,
+              lhs_rms);
+  EXPECT_LT(lhs_rms, random_rms / 10.0);  // measured: 0.36 m and 0.008 m
+  // The hypercube's mean is near the truth, so a correct 95 % interval holds it about 19 times in
+  // 20; fewer than 16 has probability 0.26 % (Binomial(20, 0.95)).
+  EXPECT_GE(inside, 16);
+  std::printf("the lhs mean in the random run's interval: %d of %d\n", inside, kSeeds);
+}
+
+TEST(SamplerCliTest, EachStratumOnce) {
+  // 100 samples of a uniform speed in [49, 51]: one in each 0.02 m/s stratum.
+  const std::filesystem::path f = std::filesystem::temp_directory_path() / "traj_sampler_strata.jsonl";
+  const RunResult r = run_traj({"montecarlo", vacuum_scenario(), "--samples", "100", "--sampler", "lhs",
+                                "--vary-uniform", "launch.speed=49,51", "--samples-out", f.string()});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  std::vector<int> hits(100, 0);
+  std::ifstream in(f);
+  for (std::string line; std::getline(in, line);) {
+    const double v = json::parse(line)["launch.speed"];
+    ++hits[static_cast<std::size_t>(std::floor((v - 49.0) / 0.02))];
+  }
+  for (int h : hits) EXPECT_EQ(h, 1);
+}
+
+TEST(SamplerCliTest, ShardsMergeToTheSingleRun) {
+  const std::vector<std::string> run = {"montecarlo", vacuum_scenario(), "--samples", "300", "--sampler", "lhs",
+                                        "--vary-normal", "launch.speed=50,0.5"};
+  const RunResult single = run_traj(run);
+  ASSERT_EQ(single.rc, 0);
+  EXPECT_EQ(json::parse(single.out)["vary"], "lhs:launch.speed~normal(50 0.5)");
+  std::vector<std::string> merge = {"montecarlo", "--merge"};
+  for (int k = 0; k < 2; ++k) {
+    const std::string out =
+        (std::filesystem::temp_directory_path() / ("traj_sampler_shard" + std::to_string(k) + ".jsonl")).string();
+    std::vector<std::string> a = run;
+    a.insert(a.end(), {"--shard", std::to_string(k) + "/2", "--samples-out", out});
+    ASSERT_EQ(run_traj(a).rc, 0);
+    merge.push_back(out);
+  }
+  const RunResult m = run_traj(merge);
+  ASSERT_EQ(m.rc, 0) << m.err;
+  EXPECT_EQ(json::parse(m.out)["range"], json::parse(single.out)["range"]);
+}
+
+TEST(SamplerCliTest, RefusedWhereTheStrataWouldBreak) {
+  for (const char* other : {"--until", "--sensitivity"}) {
+    std::vector<std::string> a = {"montecarlo", vacuum_scenario(), "--samples", "100", "--sampler", "lhs",
+                                  "--vary-normal", "launch.speed=50,0.5", other};
+    if (std::string(other) == "--until") a.push_back("range.mean=1");
+    const RunResult r = run_traj(a);
+    EXPECT_EQ(r.rc, 2) << other;
+    EXPECT_EQ(r.err.rfind(std::string("traj: --sampler lhs does not take ") + other, 0), 0u) << r.err;
+  }
+  const RunResult r = run_traj({"montecarlo", vacuum_scenario(), "--samples", "10", "--sampler", "sobol"});
+  EXPECT_EQ(r.rc, 2);
+}
+
+}  // namespace
+}  // namespace traj::test
