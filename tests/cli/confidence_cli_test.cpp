@@ -13,11 +13,18 @@
 #include <nlohmann/json.hpp>
 
 #include "run_traj.hpp"
+#include "scratch_dir.hpp"
 
 namespace traj::test {
 namespace {
 
 using json = nlohmann::json;
+
+// This binary's files (one directory a process: ctest runs each test in its own).
+const ScratchDir& scratch() {
+  static const ScratchDir dir("confidence");
+  return dir;
+}
 
 // A vacuum shot at 30 deg (the book's default gravity 9.8 m/s^2, no drag: the closed form).
 // Its range R = v^2 sin(2 theta) / g, with v ~ normal(v0, sd): E[R] = R0 (1 + sd^2 / v0^2)
@@ -26,11 +33,7 @@ constexpr double kV0 = 50.0, kSd = 0.5, kGravity = 9.8;
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
 std::string vacuum_scenario() {
-  // One file per test: ctest runs the tests of this file in parallel processes.
-  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  const std::filesystem::path p = std::filesystem::temp_directory_path() / ("traj_confidence_vacuum_" + test + ".json");
-  std::ofstream(p) << R"({"name":"vacuum","launch":{"speed":50,"angle":30}})";
-  return p.string();
+  return scratch().write("vacuum.json", R"({"name":"vacuum","launch":{"speed":50,"angle":30}})");
 }
 
 // P(K <= k) for K ~ Binomial(n, p), summed directly (not the code under test).
@@ -88,12 +91,10 @@ TEST(ConfidenceCliTest, ShardsMergeToTheSingleRunsIntervals) {
                                         "--confidence", "0.9"};
   const RunResult single = run_traj(run);
   ASSERT_EQ(single.rc, 0) << single.err;
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "traj_confidence_shards";
-  std::filesystem::create_directories(dir);
   std::vector<std::string> merge = {"montecarlo", "--confidence", "0.9", "--merge"};
   for (int k = 0; k < 3; ++k) {
     std::vector<std::string> a = run;
-    const std::string out = (dir / (std::to_string(k) + ".jsonl")).string();
+    const std::string out = scratch().file(std::to_string(k) + ".jsonl");
     a.insert(a.end(), {"--shard", std::to_string(k) + "/3", "--samples-out", out});
     ASSERT_EQ(run_traj(a).rc, 0);
     merge.push_back(out);

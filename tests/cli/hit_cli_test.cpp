@@ -12,21 +12,24 @@
 #include <nlohmann/json.hpp>
 
 #include "run_traj.hpp"
+#include "scratch_dir.hpp"
 
 namespace traj::test {
 namespace {
 
 using json = nlohmann::json;
 
+// This binary's files (one directory a process: ctest runs each test in its own).
+const ScratchDir& scratch() {
+  static const ScratchDir dir("hit");
+  return dir;
+}
+
 constexpr double kV0 = 50.0, kSd = 0.5, kGravity = 9.8;  // the book's default gravity
 constexpr double kPi = 3.14159265358979323846;
 
 std::string vacuum_scenario() {
-  // One file per test: ctest runs the tests of this file in parallel processes.
-  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  const std::filesystem::path p = std::filesystem::temp_directory_path() / ("traj_hit_vacuum_" + test + ".json");
-  std::ofstream(p) << R"({"name":"vacuum","launch":{"speed":50,"angle":30}})";
-  return p.string();
+  return scratch().write("vacuum.json", R"({"name":"vacuum","launch":{"speed":50,"angle":30}})");
 }
 
 double normal_cdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
@@ -67,12 +70,12 @@ TEST(HitCliTest, APolygonAroundTheSameStripHitsTheSame) {
 }
 
 TEST(HitCliTest, ATargetPlateCountsTheSamplesInsideIt) {
-  const std::filesystem::path f = std::filesystem::temp_directory_path() / "traj_hit_rifle.jsonl";
+  const std::string f = scratch().file("rifle.jsonl");
   const RunResult r = run_traj({"montecarlo", source_path("scenarios/rifle_308_g1.json"), "--samples", "1000",
                                 "--seed", "2", "--set", "target.distance=800 yd", "--set", "launch.zero=800 yd",
                                 "--set", "wind=[0,0,0]", "--vary-normal", "launch.speed=2650,15",
                                 "--vary-normal", "wind.2=0 mph,1 mph", "--hit", "target.circle=5 in", "--hit",
-                                "target.rect=6 in,12 in", "--samples-out", f.string()});
+                                "target.rect=6 in,12 in", "--samples-out", f});
   ASSERT_EQ(r.rc, 0) << r.err;
   int circle = 0, rect = 0;
   std::ifstream in(f);
@@ -95,8 +98,7 @@ TEST(HitCliTest, ShardsMergeToTheSingleRunsFractions) {
   ASSERT_EQ(single.rc, 0);
   std::vector<std::string> merge = {"montecarlo", "--hit", "ground.circle=3@221,0", "--merge"};
   for (int k = 0; k < 2; ++k) {
-    const std::string out =
-        (std::filesystem::temp_directory_path() / ("traj_hit_shard" + std::to_string(k) + ".jsonl")).string();
+    const std::string out = scratch().file("shard" + std::to_string(k) + ".jsonl");
     std::vector<std::string> a = run;
     a.insert(a.end(), {"--shard", std::to_string(k) + "/2", "--samples-out", out});
     ASSERT_EQ(run_traj(a).rc, 0);

@@ -12,17 +12,21 @@
 #include <nlohmann/json.hpp>
 
 #include "run_traj.hpp"
+#include "scratch_dir.hpp"
 
 namespace traj::test {
 namespace {
 
 using json = nlohmann::json;
 
+// This binary's files (one directory a process: ctest runs each test in its own).
+const ScratchDir& scratch() {
+  static const ScratchDir dir("sampler");
+  return dir;
+}
+
 std::string vacuum_scenario() {
-  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  const std::filesystem::path p = std::filesystem::temp_directory_path() / ("traj_sampler_" + test + ".json");
-  std::ofstream(p) << R"({"name":"vacuum","launch":{"speed":50,"angle":30}})";
-  return p.string();
+  return scratch().write("vacuum.json", R"({"name":"vacuum","launch":{"speed":50,"angle":30}})");
 }
 
 json range_of(const std::string& sampler, int seed, const std::string& samples) {
@@ -57,9 +61,9 @@ TEST(SamplerCliTest, LatinHypercubeMeanIsCloserToTheClosedForm) {
 
 TEST(SamplerCliTest, EachStratumOnce) {
   // 100 samples of a uniform speed in [49, 51]: one in each 0.02 m/s stratum.
-  const std::filesystem::path f = std::filesystem::temp_directory_path() / "traj_sampler_strata.jsonl";
+  const std::string f = scratch().file("strata.jsonl");
   const RunResult r = run_traj({"montecarlo", vacuum_scenario(), "--samples", "100", "--sampler", "lhs",
-                                "--vary-uniform", "launch.speed=49,51", "--samples-out", f.string()});
+                                "--vary-uniform", "launch.speed=49,51", "--samples-out", f});
   ASSERT_EQ(r.rc, 0) << r.err;
   std::vector<int> hits(100, 0);
   std::ifstream in(f);
@@ -78,8 +82,7 @@ TEST(SamplerCliTest, ShardsMergeToTheSingleRun) {
   EXPECT_EQ(json::parse(single.out)["vary"], "lhs:launch.speed~normal(50 0.5)");
   std::vector<std::string> merge = {"montecarlo", "--merge"};
   for (int k = 0; k < 2; ++k) {
-    const std::string out =
-        (std::filesystem::temp_directory_path() / ("traj_sampler_shard" + std::to_string(k) + ".jsonl")).string();
+    const std::string out = scratch().file("shard" + std::to_string(k) + ".jsonl");
     std::vector<std::string> a = run;
     a.insert(a.end(), {"--shard", std::to_string(k) + "/2", "--samples-out", out});
     ASSERT_EQ(run_traj(a).rc, 0);

@@ -12,19 +12,23 @@
 #include <nlohmann/json.hpp>
 
 #include "run_traj.hpp"
+#include "scratch_dir.hpp"
 
 namespace traj::test {
 namespace {
 
 using json = nlohmann::json;
 
+// This binary's files (one directory a process: ctest runs each test in its own).
+const ScratchDir& scratch() {
+  static const ScratchDir dir("sensitivity");
+  return dir;
+}
+
 constexpr double kPi = 3.14159265358979323846;
 
 std::string vacuum_scenario() {
-  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  const std::filesystem::path p = std::filesystem::temp_directory_path() / ("traj_sensitivity_" + test + ".json");
-  std::ofstream(p) << R"({"name":"vacuum","launch":{"speed":50,"angle":30}})";
-  return p.string();
+  return scratch().write("vacuum.json", R"({"name":"vacuum","launch":{"speed":50,"angle":30}})");
 }
 
 const json* find(const json& list, const std::string& output, const std::string& input) {

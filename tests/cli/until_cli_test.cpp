@@ -10,11 +10,18 @@
 #include <nlohmann/json.hpp>
 
 #include "run_traj.hpp"
+#include "scratch_dir.hpp"
 
 namespace traj::test {
 namespace {
 
 using json = nlohmann::json;
+
+// This binary's files (one directory a process: ctest runs each test in its own).
+const ScratchDir& scratch() {
+  static const ScratchDir dir("until");
+  return dir;
+}
 
 constexpr std::uint64_t kBlock = 1000;  // kUntilBlock (src/cli/cmd_montecarlo.cpp)
 
@@ -55,10 +62,10 @@ TEST(UntilCliTest, TheStopIsTheSameForASeedAndIsAPlainRunOfThatCount) {
 }
 
 TEST(UntilCliTest, ItsSamplesFileMergesAsARunOfThatCount) {
-  const std::filesystem::path f = std::filesystem::temp_directory_path() / "traj_until_samples.jsonl";
-  const RunResult r = run_traj(golf("100000", {"--until", "range.mean=0.2", "--samples-out", f.string()}));
+  const std::string f = scratch().file("samples.jsonl");
+  const RunResult r = run_traj(golf("100000", {"--until", "range.mean=0.2", "--samples-out", f}));
   ASSERT_EQ(r.rc, 0) << r.err;
-  const RunResult m = run_traj({"montecarlo", "--merge", f.string()});
+  const RunResult m = run_traj({"montecarlo", "--merge", f});
   ASSERT_EQ(m.rc, 0) << m.err;
   const json a = json::parse(r.out), b = json::parse(m.out);
   EXPECT_EQ(b["run_samples"], a["samples"]);
