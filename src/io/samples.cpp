@@ -417,6 +417,22 @@ FieldValue identity(const StatisticsRecord& r) {
   }
 }
 
+// The spreads of the statistics, in StopRule::figure's order (SampleStatistics::spread): each
+// name written once, for the statistics' fields (kStatistics) and --until, with the unit the
+// statistics print the figure in (--until's half-width).
+enum class FigureUnit { length, time, speed, small_length, moa };
+struct StopFigure {
+  std::string_view name;
+  FigureUnit unit;
+};
+constexpr StopFigure kSpreadFigures[] = {
+    {"range", FigureUnit::length},          {"lateral", FigureUnit::length},
+    {"apex", FigureUnit::length},           {"time_of_flight", FigureUnit::time},
+    {"impact_speed", FigureUnit::speed},    {"target_time", FigureUnit::time},
+    {"target_speed", FigureUnit::speed},    {"target_drop", FigureUnit::small_length},
+    {"target_windage", FigureUnit::small_length}, {"target_drop_moa", FigureUnit::moa},
+    {"target_windage_moa", FigureUnit::moa},
+};
 // Figures are already in the scenario's units (the samples'): no dimension converts them.
 constexpr Field<StatisticsRecord> kStatistics[] = {
     {.name = "name", .get = identity<&RunIdentity::name>},
@@ -437,11 +453,11 @@ constexpr Field<StatisticsRecord> kStatistics[] = {
     {.name = "not_impact", .get = [](const StatisticsRecord& r) -> FieldValue { return r.not_impact; }},
     {.name = "failed", .get = [](const StatisticsRecord& r) -> FieldValue { return r.failed; }},
     {.name = "confidence", .get = [](const StatisticsRecord& r) -> FieldValue { return r.head.confidence; }},
-    {.name = "range", .get = present, .group = kSpread<&StatisticsRecord::range>},
-    {.name = "lateral", .get = present, .group = kSpread<&StatisticsRecord::lateral>},
-    {.name = "apex", .get = present, .group = kSpread<&StatisticsRecord::apex>},
-    {.name = "time_of_flight", .get = present, .group = kSpread<&StatisticsRecord::tof>},
-    {.name = "impact_speed", .get = present, .group = kSpread<&StatisticsRecord::speed>},
+    {.name = kSpreadFigures[0].name, .get = present, .group = kSpread<&StatisticsRecord::range>},
+    {.name = kSpreadFigures[1].name, .get = present, .group = kSpread<&StatisticsRecord::lateral>},
+    {.name = kSpreadFigures[2].name, .get = present, .group = kSpread<&StatisticsRecord::apex>},
+    {.name = kSpreadFigures[3].name, .get = present, .group = kSpread<&StatisticsRecord::tof>},
+    {.name = kSpreadFigures[4].name, .get = present, .group = kSpread<&StatisticsRecord::speed>},
     {.name = "dispersion", .get = present, .group = kDispersion},
     // A target plane (target.distance): the hits on it.
     {.name = "on_target",
@@ -449,12 +465,12 @@ constexpr Field<StatisticsRecord> kStatistics[] = {
        if (!r.has_target) return Omitted{};
        return r.on_target;
      }},
-    {.name = "target_time", .get = with_target, .group = kSpread<&StatisticsRecord::target_time>},
-    {.name = "target_speed", .get = with_target, .group = kSpread<&StatisticsRecord::target_speed>},
-    {.name = "target_drop", .get = with_target, .group = kSpread<&StatisticsRecord::target_drop>},
-    {.name = "target_windage", .get = with_target, .group = kSpread<&StatisticsRecord::target_windage>},
-    {.name = "target_drop_moa", .get = with_target, .group = kSpread<&StatisticsRecord::target_drop_moa>},
-    {.name = "target_windage_moa", .get = with_target, .group = kSpread<&StatisticsRecord::target_windage_moa>},
+    {.name = kSpreadFigures[5].name, .get = with_target, .group = kSpread<&StatisticsRecord::target_time>},
+    {.name = kSpreadFigures[6].name, .get = with_target, .group = kSpread<&StatisticsRecord::target_speed>},
+    {.name = kSpreadFigures[7].name, .get = with_target, .group = kSpread<&StatisticsRecord::target_drop>},
+    {.name = kSpreadFigures[8].name, .get = with_target, .group = kSpread<&StatisticsRecord::target_windage>},
+    {.name = kSpreadFigures[9].name, .get = with_target, .group = kSpread<&StatisticsRecord::target_drop_moa>},
+    {.name = kSpreadFigures[10].name, .get = with_target, .group = kSpread<&StatisticsRecord::target_windage_moa>},
     {.name = "target_dispersion", .get = with_target, .group = kTargetDispersion},
     // --hit: the fraction of the samples in each zone.
     {.name = "hits",
@@ -465,21 +481,6 @@ constexpr Field<StatisticsRecord> kStatistics[] = {
      .list = write_hits},
 };
 
-// The spreads --until can name, in StopRule::figure's order (SampleStatistics::spread), with the
-// unit the statistics print each in.
-enum class FigureUnit { length, time, speed, small_length, moa };
-struct StopFigure {
-  std::string_view name;
-  FigureUnit unit;
-};
-constexpr StopFigure kStopFigures[] = {
-    {"range", FigureUnit::length},          {"lateral", FigureUnit::length},
-    {"apex", FigureUnit::length},           {"time_of_flight", FigureUnit::time},
-    {"impact_speed", FigureUnit::speed},    {"target_time", FigureUnit::time},
-    {"target_speed", FigureUnit::speed},    {"target_drop", FigureUnit::small_length},
-    {"target_windage", FigureUnit::small_length}, {"target_drop_moa", FigureUnit::moa},
-    {"target_windage_moa", FigureUnit::moa},
-};
 constexpr std::string_view kStopStats[] = {"mean", "stddev", "p05", "p50", "p95"};
 
 }  // namespace
@@ -498,9 +499,9 @@ StopRule parse_stop_rule(const std::string& text, UnitSystem u) {
   const std::string figure = text.substr(0, dot), stat = text.substr(dot + 1, eq - dot - 1);
   std::string figures, stats;
   bool found_figure = false, found_stat = false;
-  for (std::size_t i = 0; i < std::size(kStopFigures); ++i) {
-    figures += fmt::format("{}{}", i ? ", " : "", kStopFigures[i].name);
-    if (kStopFigures[i].name == figure) {
+  for (std::size_t i = 0; i < std::size(kSpreadFigures); ++i) {
+    figures += fmt::format("{}{}", i ? ", " : "", kSpreadFigures[i].name);
+    if (kSpreadFigures[i].name == figure) {
       r.figure = i;
       found_figure = true;
     }
@@ -518,7 +519,7 @@ StopRule parse_stop_rule(const std::string& text, UnitSystem u) {
   const std::string where = fmt::format("--until {}", text);
   const auto q = split_quantity(value);
   if (!q || !(q->number > 0.0) || !std::isfinite(q->number)) throw fail("the half-width must be a number > 0");
-  switch (kStopFigures[r.figure].unit) {
+  switch (kSpreadFigures[r.figure].unit) {
     case FigureUnit::length:
       r.halfwidth = from_si(parse_quantity(value, Dim::length, u, where), Dim::length, u);
       r.unit = unit_symbol(Dim::length, u);
@@ -633,7 +634,7 @@ SpreadAccumulator* SampleStatistics::spread(std::size_t figure) {
   SpreadAccumulator* all[] = {&range_,          &lateral_,        &apex_,           &tof_,
                               &speed_,          &target_time_,    &target_speed_,   &target_drop_,
                               &target_windage_, &target_drop_moa_, &target_windage_moa_};
-  static_assert(std::size(all) == std::size(kStopFigures));
+  static_assert(std::size(all) == std::size(kSpreadFigures));
   return all[figure];
 }
 
