@@ -47,6 +47,8 @@ traj_test(traj_cli_tests ${TRAJ_CLI_TESTS} support/run_traj.cpp)
 add_dependencies(traj_cli_tests traj)
 # The CLI tests parse traj's JSON output with an independent parser.
 target_link_libraries(traj_cli_tests PRIVATE nlohmann_json::nlohmann_json)
+# The C interface (traj.h, tests/cli/capi_test.cpp) against the CLI's output.
+target_link_libraries(traj_cli_tests PRIVATE traj::c)
 # The derivation equivalence test walks the shipped scenarios with the same independent parser.
 target_link_libraries(traj_unit_tests PRIVATE nlohmann_json::nlohmann_json)
 
@@ -77,6 +79,17 @@ foreach(mode manpage examples)
                                        ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/traj.1 ${mode})
   set_tests_properties(manual.${mode} PROPERTIES TIMEOUT 120)
 endforeach()
+
+# The installed library (docs/library.md): a scratch `cmake --install`, then a C++
+# program through find_package(traj) and a C one through pkg-config, built against it.
+find_program(TRAJ_C_COMPILER NAMES cc gcc)
+if(TRAJ_C_COMPILER AND NOT TRAJ_SANITIZE AND NOT TRAJ_FUZZ)
+  add_test(NAME consumer.installed COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_consumer.sh
+                                           ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${TRAJ_C_COMPILER})
+  set_tests_properties(consumer.installed PROPERTIES TIMEOUT 300)
+else()
+  message(STATUS "no C compiler (or a sanitizer build): the test consumer.installed is not registered")
+endif()
 
 # The Debian package (cpack -G DEB), checked in a scratch root. Release builds only: the
 # package is of the Release traj (~5-15 s, mostly cpack).
@@ -120,6 +133,14 @@ if(TRAJ_REFERENCE_PYTHON)
   set_tests_properties(schema.validate PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
 else()
   message(STATUS "python3 not found: the tests reference.g7_point_mass, reference.line_of_sight and schema.validate are not registered")
+endif()
+
+# The Python module (python/traj) against the CLI, over the build's libtraj.so.
+if(TRAJ_REFERENCE_PYTHON AND TARGET traj_c_shared)
+  add_test(NAME python.module COMMAND ${TRAJ_REFERENCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_traj.py
+                                      $<TARGET_FILE:traj> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python.module PROPERTIES TIMEOUT 120 ENVIRONMENT
+    "PYTHONPATH=${PROJECT_SOURCE_DIR}/python;TRAJ_LIBRARY=$<TARGET_FILE:traj_c_shared>;PYTHONDONTWRITEBYTECODE=1")
 endif()
 
 # The golden test: every shipped scenario through summary, run and table, byte for byte

@@ -13,7 +13,9 @@
 #include "traj/range_table.hpp"
 #include "traj/result.hpp"
 
-namespace traj {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
 
 struct AimTarget {
   double x = 0.0;           // m, downrange offset from the launch point (along +x)

@@ -3,7 +3,9 @@
 // Standard Atmosphere (ISA). Models never call this; the solver takes a
 // snapshot per evaluation and hands it to them (JSBSim's Inputs pattern).
 
-namespace traj {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
 
 struct AirState {
   double density = 1.225;           // kg/m^3

@@ -11,7 +11,9 @@
 #include "traj/problem.hpp"
 #include "traj/result.hpp"
 
-namespace traj {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
 
 // summaries[i] becomes solve(*problems[i], SolveOptions{}, nullptr) (the
 // solver the problem's SolverDef says), or empty where problems[i] is null.

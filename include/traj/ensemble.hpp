@@ -7,7 +7,9 @@
 #include "traj/result.hpp"
 #include "traj/solve.hpp"
 
-namespace traj {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
 
 // Solves each problem as solve(problems[i], SolveOptions{}, nullptr) does (no
 // output samples, no downrange rows) into summaries[i]

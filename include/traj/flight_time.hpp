@@ -4,7 +4,9 @@
 // integration.
 #include "traj/problem.hpp"
 
-namespace traj {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
 
 // Rough time of flight (s): the closed form's (gravity only, even when drag
 // is on) to the target plane, or to the ground when the plane is above the

@@ -15,7 +15,9 @@
 #include "traj/forces/thrust.hpp"
 #include "traj/vec.hpp"
 
-namespace traj {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
 
 struct BodyDef {
   double mass = 1.0;      // kg, > 0

@@ -7,7 +7,9 @@
 #include <cstdint>
 #include <numbers>
 
-namespace traj {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
 
 // The SplitMix64 finaliser: a bijective 64-bit mix.
 constexpr std::uint64_t splitmix64(std::uint64_t z) {

@@ -12,7 +12,9 @@
 #include "traj/problem.hpp"
 #include "traj/result.hpp"
 
-namespace traj {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
 
 // The line of sight of a problem.
 struct Sightline {

@@ -10,7 +10,9 @@
 #include "traj/status.hpp"
 #include "traj/vec.hpp"
 
-namespace traj {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
 
 // Values derived from the state at one instant, for output columns.
 struct Diagnostics {

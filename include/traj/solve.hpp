@@ -8,7 +8,9 @@
 #include "traj/problem.hpp"
 #include "traj/result.hpp"
 
-namespace traj {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
 
 // Rows at horizontal distances downrange of the launch point, along the
 // launch azimuth (LaunchDef::downrange()): at k * every, k = 1, 2, ..., while

@@ -20,7 +20,9 @@
 
 #include "traj/problem.hpp"
 
-namespace traj {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
 
 inline constexpr double kMillerReferenceDensity = 1.225;  // kg/m^3, 59 degF and 29.92 inHg
 

@@ -11,7 +11,9 @@
 #include <limits>
 #include <vector>
 
-namespace traj {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
 
 // The most samples whose values one run (or merge) keeps for exact percentiles.
 inline constexpr std::uint64_t kMaxExactSamples = 10'000'000;

@@ -2,7 +2,9 @@
 // Why a run ended (after REBOUND's REB_STATUS): a value that reaches the user.
 #include <string_view>
 
-namespace traj {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
 
 enum class Status {
   impact,          // crossed the target plane descending

@@ -8,7 +8,9 @@
 #include "traj/atmosphere.hpp"
 #include "traj/forces/drag.hpp"
 
-namespace traj {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
 
 struct TerminalInput {
   double mass = 1.0;      // kg

@@ -8,7 +8,9 @@
 #include "traj/result.hpp"
 #include "traj/solve.hpp"
 
-namespace traj {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
 
 // The four launch cases of the book.
 enum class LaunchCase { same_level, target_higher, target_lower, dropped };

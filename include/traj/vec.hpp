@@ -4,7 +4,9 @@
 
 #include <Eigen/Core>
 
-namespace traj {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
 
 using Vec3 = Eigen::Vector3d;
 

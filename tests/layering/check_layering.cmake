@@ -8,6 +8,7 @@
 #   public core headers include/traj/**: no core-private header (they reach consumers)
 #   io     src/io/** (with src/io/include): no CLI/, no core-private header
 #   io public headers src/io/include/**: no nlohmann/ or fmt/ (private dependencies of traj_io)
+#   capi   src/capi/** (traj.h): no core-private header, no CLI/, nlohmann/ or fmt/
 #   cli    src/cli/**: no core-private header; CLI/ only in command_line.cpp (the
 #          subcommands, the help, the man page and the completions use command_line.hpp)
 #   models the core has no std::get<> (its variants are visited), and no file
@@ -154,6 +155,23 @@ foreach(f IN LISTS cli_files)
       continue()
     endif()
     is_core_private("${f}" "${t}" "${root}/src/cli;${io_root};${root}/include" private)
+    if(private)
+      violation("${f}" "${t}" "a core-private header (src/core) outside the core")
+    endif()
+  endforeach()
+endforeach()
+
+# --- capi: src/capi (traj.h, libtraj), above io like the cli -----------------------
+sources_of(capi_files "${root}/src/capi")
+foreach(f IN LISTS capi_files)
+  math(EXPR checked "${checked} + 1")
+  include_targets("${f}" targets)
+  foreach(t IN LISTS targets)
+    if(t MATCHES "^(CLI|nlohmann|fmt)/")
+      violation("${f}" "${t}" "the C interface uses the io and core libraries' public headers only")
+      continue()
+    endif()
+    is_core_private("${f}" "${t}" "${root}/src/capi/include;${io_root};${root}/include" private)
     if(private)
       violation("${f}" "${t}" "a core-private header (src/core) outside the core")
     endif()

@@ -21,7 +21,11 @@ done
 dpkg-deb -c "$deb" > "$T/contents"
 for f in ./usr/bin/traj ./usr/share/man/man1/traj.1.gz ./usr/share/traj/data/g1.csv \
          ./usr/share/traj/data/motors/traj_demo_C6.eng ./usr/share/doc/traj/README.md \
-         ./usr/share/doc/traj/examples/scenarios/same_level_si.json "./usr/share/doc/traj/examples/data -> "; do
+         ./usr/share/doc/traj/examples/scenarios/same_level_si.json "./usr/share/doc/traj/examples/data -> " \
+         ./usr/include/traj.h ./usr/include/traj/solve.hpp ./usr/include/traj/io/scenario.hpp \
+         ./usr/lib/libtraj_core.a ./usr/lib/libtraj_io.a ./usr/lib/libtraj.a "./usr/lib/libtraj.so -> " \
+         ./usr/lib/cmake/traj/trajConfig.cmake ./usr/lib/pkgconfig/traj.pc \
+         ./usr/lib/python3/dist-packages/traj/__init__.py; do
   grep -qF -- " $f" "$T/contents" || fail "not in the package: $f"
 done
 
@@ -33,6 +37,14 @@ grep -Eq '"range":[0-9]+\.[0-9]+' <<< "$out" || fail "summary: no range number: 
 out=$(cd "$ex" && "$root/usr/bin/traj" summary scenarios/model_rocket.json) || fail "rocket summary exit $?"
 grep -Eq '"range":[0-9.e+-]+' <<< "$out" || fail "rocket summary: no range number: $out"
 "$root/usr/bin/traj" summary --help | grep -qF "Examples (in $ex):" || fail "help: the examples directory is not $ex"
+# The packaged Python module finds the packaged libtraj.so beside it (docs/library.md "Python").
+if command -v python3 > /dev/null; then
+  out=$(PYTHONPATH="$root/usr/lib/python3/dist-packages" TRAJ_LIBRARY= python3 -c \
+    'import traj; print(traj.library_path); print(traj.summary({"launch": {"speed": 50, "angle": 45}})["range"])') ||
+    fail "python3 -c 'import traj' on the package: $out"
+  [ "$(sed -n 1p <<< "$out")" = "$root/usr/lib/libtraj.so" ] || fail "the module loads $(sed -n 1p <<< "$out")"
+  [ "$(sed -n 2p <<< "$out")" = 255.10204081632648 ] || fail "the module's range: $out"
+fi
 zcat "$root/usr/share/man/man1/traj.1.gz" | grep -q '^\.TH TRAJ 1' || fail "man page: no .TH"
 
 if command -v apt-get > /dev/null; then

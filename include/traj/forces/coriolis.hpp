@@ -17,7 +17,9 @@
 // Earth's curvature, which are larger.
 #include "traj/vec.hpp"
 
-namespace traj {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
 
 // rad/s, the Earth's sidereal rotation rate (WGS 84).
 inline constexpr double kEarthRotationRate = 7.292115e-5;

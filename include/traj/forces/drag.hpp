@@ -10,7 +10,9 @@
 
 #include "traj/vec.hpp"
 
-namespace traj {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
 
 // F = -k * v_rel (the book's Cannon2 model).
 struct LinearDrag {

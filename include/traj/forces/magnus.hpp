@@ -14,7 +14,9 @@
 
 #include "traj/vec.hpp"
 
-namespace traj {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
 
 struct KuttaSphereLift {};
 struct KuttaCylinderLift {};

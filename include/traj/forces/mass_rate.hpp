@@ -7,7 +7,9 @@
 // pushes it (thrust.hpp). The rate is constant until `duration`.
 #include "traj/vec.hpp"
 
-namespace traj {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
 
 struct MassRateDef {
   double rate = 0.0;      // kg/s, dm/dt: > 0 gathers mass, < 0 sheds it

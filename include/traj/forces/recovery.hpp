@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
-namespace traj {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
 
 enum class DeployKind { apogee, ejection, altitude, time };
 

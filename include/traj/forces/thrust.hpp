@@ -25,7 +25,9 @@
 
 #include "traj/vec.hpp"
 
-namespace traj {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
 
 inline constexpr double kStandardGravity = 9.80665;  // m/s^2, g0 for specific impulse
 

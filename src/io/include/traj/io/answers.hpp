@@ -10,7 +10,10 @@
 #include "traj/io/scenario.hpp"
 #include "traj/result.hpp"
 
-namespace traj::io {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
+namespace io {
 
 // traj terminal: {"terminal_velocity":v,"unit":"ft/s","mph":...,"km_h":...}
 // (v in the unit system's speed unit), or the CSV header and row of the same fields.
@@ -43,4 +46,5 @@ void append_aim_json(std::string& out, const AimAnswer& a);
 std::string aim_unreachable_message(const Scenario& s, const AimTarget& t, const AimResult& r, bool by_speed);
 std::string zero_unreachable_message(const Scenario& s, const ZeroSolution& z, double distance, double miss_tol);
 
-}  // namespace traj::io
+}  // namespace io
+}  // namespace traj

@@ -13,7 +13,10 @@
 
 #include "traj/io/scenario.hpp"
 
-namespace traj::io {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
+namespace io {
 
 // One JSON document of a source: a JSON Lines line, or a whole file.
 struct Document {
@@ -73,4 +76,5 @@ void append_error_json(std::string& out, const Document& d, const BatchEntry& e)
 // A summary CSV row whose name column holds the message and status "error".
 void append_error_csv(std::string& out, const BatchEntry& e);
 
-}  // namespace traj::io
+}  // namespace io
+}  // namespace traj

@@ -11,7 +11,10 @@
 #include "traj/io/units.hpp"
 #include "traj/result.hpp"
 
-namespace traj::io {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
+namespace io {
 
 struct TrajectoryColumn {
   std::string_view name;         // as in the CSV header: "t", "vy", "re"
@@ -44,4 +47,5 @@ inline double column_value(const TrajectoryColumn& c, const Sample& s, UnitSyste
   return from_si(c.value(s), c.dim, u);
 }
 
-}  // namespace traj::io
+}  // namespace io
+}  // namespace traj

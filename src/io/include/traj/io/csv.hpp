@@ -7,7 +7,10 @@
 #include <string_view>
 #include <vector>
 
-namespace traj::io {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
+namespace io {
 
 struct CsvTable {
   std::string source;                          // for messages
@@ -32,4 +35,5 @@ CsvTable load_csv(const std::string& path);
 // ("nan", "inf" included) throws InputError naming the source, line and column.
 double csv_number(const CsvTable& t, std::size_t row, std::size_t col);
 
-}  // namespace traj::io
+}  // namespace io
+}  // namespace traj

@@ -5,7 +5,10 @@
 #include <string>
 #include <string_view>
 
-namespace traj::io {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
+namespace io {
 
 // Messages are one line: control characters (a newline inside a quoted
 // string or a file name) are shown as \n, \t, \xNN. Idempotent, so a message
@@ -55,4 +58,5 @@ struct IoError : std::runtime_error {
   explicit IoError(std::string_view what) : std::runtime_error(one_line(what)) {}
 };
 
-}  // namespace traj::io
+}  // namespace io
+}  // namespace traj

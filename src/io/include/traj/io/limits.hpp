@@ -11,7 +11,10 @@
 #include "traj/io/scenario.hpp"
 #include "traj/result.hpp"
 
-namespace traj::io {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
+namespace io {
 
 inline constexpr double kMaxRows = 1e7;                            // trajectory rows per scenario
 inline constexpr std::size_t kMaxFileBytes = 64u * 1024u * 1024u;  // scenario, table or motor file
@@ -47,4 +50,5 @@ std::optional<std::string> unreached_reason(const Scenario& s, const Summary& su
 // warns; the exit code stays 0 (the answer is exact: range 0).
 std::optional<std::string> launch_end_reason(const Scenario& s, const Summary& sum);
 
-}  // namespace traj::io
+}  // namespace io
+}  // namespace traj

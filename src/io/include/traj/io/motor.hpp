@@ -15,7 +15,10 @@
 
 #include "traj/forces/thrust.hpp"
 
-namespace traj::io {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
+namespace io {
 
 struct MotorFile {
   std::string name;           // designation, e.g. "C6"
@@ -34,4 +37,5 @@ MotorFile parse_rse(std::string_view text, const std::string& name);
 // By extension (.eng or .rse, case-insensitive); IoError when unreadable.
 MotorFile load_motor(const std::string& path);
 
-}  // namespace traj::io
+}  // namespace io
+}  // namespace traj

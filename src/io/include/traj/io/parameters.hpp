@@ -23,7 +23,10 @@
 #include "traj/io/scenario.hpp"
 #include "traj/io/units.hpp"
 
-namespace traj::io {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
+namespace io {
 
 class Varier {
  public:
@@ -72,4 +75,5 @@ class Varier {
 // (the candidate's heights decide it).
 LaunchFamily launch_family(const Scenario& s);
 
-}  // namespace traj::io
+}  // namespace io
+}  // namespace traj

@@ -10,7 +10,10 @@
 #include "traj/range_table.hpp"
 #include "traj/result.hpp"
 
-namespace traj::io {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
+namespace io {
 
 // A table distance as given on the command line ("100 yd", or a bare number
 // in the scenario's length unit) and the unit range and x are printed in:
@@ -36,4 +39,5 @@ void append_range_table_csv_row(std::string& out, const Scenario& s, const Table
 void append_range_table_json(std::string& out, const Scenario& s, const TableColumns& c, const TableDistance& x_unit,
                              const Summary& sum, const std::vector<RangeRow>& rows);
 
-}  // namespace traj::io
+}  // namespace io
+}  // namespace traj

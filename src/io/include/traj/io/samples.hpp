@@ -14,7 +14,10 @@
 #include "traj/stats.hpp"
 #include "traj/status.hpp"
 
-namespace traj::io {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
+namespace io {
 
 // Which run a sample belongs to, carried by every per-sample record and by the statistics of a
 // run or shard, so that --merge can tell the shards of one run from others: the scenario's name
@@ -109,4 +112,5 @@ class SampleStatistics {
   DispersionAccumulator dispersion_, target_dispersion_;
 };
 
-}  // namespace traj::io
+}  // namespace io
+}  // namespace traj

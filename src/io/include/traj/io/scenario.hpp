@@ -12,7 +12,10 @@
 #include "traj/problem.hpp"
 #include "traj/vacuum.hpp"
 
-namespace traj::io {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
+namespace io {
 
 namespace detail {
 struct ScenarioValues;
@@ -62,4 +65,5 @@ std::vector<Scenario> load_scenarios(const std::string& path, const std::vector<
 // without drag (flight_time_estimate); the flight itself may be shorter or longer.
 double default_interval(const Scenario& s);
 
-}  // namespace traj::io
+}  // namespace io
+}  // namespace traj

@@ -14,7 +14,10 @@
 
 #include "traj/io/units.hpp"
 
-namespace traj::io {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
+namespace io {
 
 struct SourceInfo;
 
@@ -134,4 +137,5 @@ std::vector<std::string> scenario_key_paths();
 // table (indented with io::set_pretty_json).
 std::string scenario_json_schema();
 
-}  // namespace traj::io
+}  // namespace io
+}  // namespace traj

@@ -15,7 +15,10 @@
 #include "traj/io/scenario.hpp"
 #include "traj/result.hpp"
 
-namespace traj::io {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
+namespace io {
 
 struct PlotPoint {
   double x = 0.0;  // in the units of the axis label
@@ -92,4 +95,5 @@ std::vector<PlotSeries> csv_series(const CsvTable& t, std::string_view x, std::s
 // and bytes that are not UTF-8 replaced by U+FFFD.
 void append_xml_escaped(std::string& out, std::string_view s);
 
-}  // namespace traj::io
+}  // namespace io
+}  // namespace traj

@@ -10,7 +10,10 @@
 
 #include "traj/forces/drag.hpp"
 
-namespace traj::io {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
+namespace io {
 
 // The largest Mach number a table may hold: beyond it the abscissae are taken
 // for Reynolds numbers under a wrong header.
@@ -41,4 +44,5 @@ std::string find_data_file(const std::string& name, const std::string& base_dir)
 // The directories searched after `base_dir`, in order (for messages and docs).
 std::vector<std::string> data_search_path();
 
-}  // namespace traj::io
+}  // namespace io
+}  // namespace traj

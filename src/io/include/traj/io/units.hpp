@@ -6,7 +6,10 @@
 #include <string>
 #include <string_view>
 
-namespace traj::io {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
+namespace io {
 
 enum class UnitSystem { si, english };
 std::string_view to_string(UnitSystem u);
@@ -75,4 +78,5 @@ struct QuantityText {
 };
 std::optional<QuantityText> split_quantity(std::string_view text);
 
-}  // namespace traj::io
+}  // namespace io
+}  // namespace traj

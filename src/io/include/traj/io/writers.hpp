@@ -15,7 +15,10 @@
 #include "traj/io/scenario.hpp"
 #include "traj/result.hpp"
 
-namespace traj::io {
+#include "traj/api.hpp"
+
+namespace traj TRAJ_API {
+namespace io {
 
 // Which trajectory columns an output has: a set over the table of
 // src/io/include/traj/io/columns.hpp (the one list of columns, in CSV order).
@@ -149,4 +152,5 @@ class JsonWriter {
   bool pretty_ = false;
 };
 
-}  // namespace traj::io
+}  // namespace io
+}  // namespace traj
