@@ -247,6 +247,8 @@ add_custom_target(traj_manpage ALL DEPENDS "${TRAJ_MANPAGE}" "${TRAJ_MANPAGE}.gz
 install(TARGETS traj RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(BUILD_SHARED_LIBS)
   set_target_properties(traj PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+  # Each library finds the ones under it beside itself, wherever the prefix is.
+  set_target_properties(traj_io traj_c PROPERTIES INSTALL_RPATH "$ORIGIN")
 endif()
 
 # The libraries, their headers, a CMake package (find_package(traj CONFIG): traj::core,
