@@ -77,6 +77,15 @@ function(traj_warnings target)
   endif()
 endfunction()
 
+# ThreadSanitizer, for the C interface's threads check (tests/capi/check_tsan.sh). The
+# ensemble's target_clones resolvers run while the program is relocated, before
+# TSan's runtime is up, and crash when instrumented: that one file is built without it
+# (its state is per call; the callers around it are instrumented).
+option(TRAJ_TSAN "Build with ThreadSanitizer (tests/capi/check_tsan.sh)" OFF)
+if(TRAJ_TSAN)
+  add_compile_options(-fsanitize=thread -g)
+  add_link_options(-fsanitize=thread)
+endif()
 if(TRAJ_SANITIZE OR TRAJ_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -141,6 +150,9 @@ traj_pic(traj_core)
 # computes what the one-trajectory code (built for the baseline, which has
 # none) computes, to the last bit.
 set_source_files_properties(src/core/ensemble.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off")
+if(TRAJ_TSAN)
+  set_property(SOURCE src/core/ensemble.cpp APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=thread)
+endif()
 
 # --- io: scenarios, units, tables, motors, writers. The only JSON user. -----
 # The standard drag functions of data/ (docs/physics.md "Standard drag functions") are
@@ -184,7 +196,7 @@ traj_warnings(traj_c)
 # runtime: the static libraries inside it, its only exports the traj_* functions of traj.h.
 set(TRAJ_LIBRARY_TARGETS traj_core traj_io traj_c traj_fmt)
 # (Not in a sanitizer build: a shared library there needs the sanitizers' runtime loaded first.)
-if(NOT BUILD_SHARED_LIBS AND NOT TRAJ_SANITIZE AND NOT TRAJ_FUZZ)
+if(NOT BUILD_SHARED_LIBS AND NOT TRAJ_SANITIZE AND NOT TRAJ_FUZZ AND NOT TRAJ_TSAN)
   add_library(traj_c_shared SHARED src/capi/traj_c.cpp)
   target_include_directories(traj_c_shared PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src/capi/include>)
   target_link_libraries(traj_c_shared PRIVATE traj::io)

@@ -2,7 +2,8 @@
 # Builds traj and runs the whole test suite (README's second command; .ci/run calls it):
 # once in build/ (Release, with the benchmarks), then again in build-asan/ under
 # AddressSanitizer + UndefinedBehaviorSanitizer (docs/development.md "Sanitizers").
-# TRAJ_SKIP_ASAN=1 skips the sanitizer pass (a quick local run).
+# TRAJ_SKIP_ASAN=1 skips the sanitizer pass (a quick local run), and TRAJ_SKIP_TSAN=1 the
+# ThreadSanitizer check of the C interface (tests/capi/check_tsan.sh) after it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/deps.sh libbenchmark-dev libboost-dev libxml2-utils chromium python3 python3-scipy python3-jsonschema \
@@ -24,4 +25,10 @@ if [ "${TRAJ_SKIP_ASAN:-0}" != 1 ]; then
   # pass: under the sanitizers each of their ~130 traj starts costs 0.3 s, and
   # they test the docs, not memory safety (the CLI suites run here).
   ctest --test-dir build-asan -j "$jobs" --output-on-failure -E '^(doc_examples|manual\.examples)$'
+fi
+
+# The C interface from 8 threads at once under ThreadSanitizer (docs/development.md
+# "Sanitizers"): the libraries under traj.h only, in build-tsan/.
+if [ "${TRAJ_SKIP_TSAN:-0}" != 1 ]; then
+  bash tests/capi/check_tsan.sh . build-tsan
 fi
