@@ -103,6 +103,10 @@ def _one_summary(scenario):
 def summary(scenario):
     """The summary `traj summary` prints, as a dict (a list of dicts for a list, or for a file of several)."""
     if isinstance(scenario, (list, tuple)):
+        if scenario and all(isinstance(s, dict) for s in scenario):
+            # One call for the lot: solved together, in SIMD lanes where they allow, as traj summary does.
+            text = _call(_lib.traj_summary, json.dumps(list(scenario)).encode())
+            return [json.loads(line) for line in text.splitlines() if line]
         return [_one_summary(s) for s in scenario]
     return _one_summary(scenario)
 

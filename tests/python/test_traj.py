@@ -44,6 +44,10 @@ class Summary(unittest.TestCase):
         many = traj.summary([shot, {"launch": {"speed": 25, "angle": 45}}])
         self.assertEqual(len(many), 2)
         self.assertAlmostEqual(many[1]["range"], one["range"] / 4, delta=1e-12 * one["range"])
+        self.assertEqual(many, [traj.summary(m) for m in (shot, {"launch": {"speed": 25, "angle": 45}})])
+        with self.assertRaises(traj.ScenarioError) as caught:
+            traj.summary([shot, {"launch": {"speed": -5}}])
+        self.assertTrue(str(caught.exception).startswith("scenario: [1].launch.speed: "), str(caught.exception))
 
     def test_a_bad_scenario_raises_the_cli_message(self):
         bad = '{"launch": {"speed": -5, "angle": 45}}'
