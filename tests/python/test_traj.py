@@ -44,7 +44,10 @@ class Summary(unittest.TestCase):
         many = traj.summary([shot, {"launch": {"speed": 25, "angle": 45}}])
         self.assertEqual(len(many), 2)
         self.assertAlmostEqual(many[1]["range"], one["range"] / 4, delta=1e-12 * one["range"])
-        self.assertEqual(many, [traj.summary(m) for m in (shot, {"launch": {"speed": 25, "angle": 45}})])
+        # As the CLI's array: the same records, each unnamed one named by its place ("scenario2").
+        apart = [traj.summary(m) for m in (shot, {"launch": {"speed": 25, "angle": 45}})]
+        self.assertEqual([m["name"] for m in many], ["scenario1", "scenario2"])
+        self.assertEqual([{**m, "name": None} for m in many], [{**m, "name": None} for m in apart])
         with self.assertRaises(traj.ScenarioError) as caught:
             traj.summary([shot, {"launch": {"speed": -5}}])
         self.assertTrue(str(caught.exception).startswith("scenario: [1].launch.speed: "), str(caught.exception))
