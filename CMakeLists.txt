@@ -332,11 +332,26 @@ if(TRAJ_TOP_LEVEL)
   if(TRAJ_LINK STREQUAL "static" AND NOT TRAJ_SANITIZE AND NOT TRAJ_FUZZ AND NOT BUILD_SHARED_LIBS)
     set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS OFF)
     # libtraj.so (the C interface, with the C++ runtime linked in) needs glibc alone.
-    set(CPACK_DEBIAN_PACKAGE_DEPENDS "libc6")
+    # python3: for the Python module in lib/python3/dist-packages/traj (Debian policy; lintian).
+    set(CPACK_DEBIAN_PACKAGE_DEPENDS "libc6, python3")
   else()
     set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+    set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3")  # with what dpkg-shlibdeps finds
   endif()
   set(CPACK_GENERATOR DEB)
+  # libtraj.so: a shlibs file and the ldconfig trigger (lintian's no-shlibs, lacks-ldconfig-trigger).
+  set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS ON)
+  set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS_POLICY ">=")
+  set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA "${PROJECT_SOURCE_DIR}/packaging/triggers")
+  set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
+  # The Debian changelog of a native package, usr/share/doc/traj/changelog.gz, from
+  # packaging/changelog.Debian.in with the maintainer above.
+  configure_file(packaging/changelog.Debian.in "${PROJECT_BINARY_DIR}/changelog" @ONLY)
+  add_custom_command(OUTPUT "${PROJECT_BINARY_DIR}/changelog.gz"
+                     COMMAND gzip -9nkf "${PROJECT_BINARY_DIR}/changelog"
+                     DEPENDS "${PROJECT_BINARY_DIR}/changelog" VERBATIM)
+  add_custom_target(traj_changelog ALL DEPENDS "${PROJECT_BINARY_DIR}/changelog.gz")
+  install(FILES "${PROJECT_BINARY_DIR}/changelog.gz" DESTINATION ${CMAKE_INSTALL_DOCDIR})
   include(CPack)
 endif()
 

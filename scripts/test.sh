@@ -7,7 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/deps.sh libbenchmark-dev libboost-dev libxml2-utils chromium python3 python3-scipy python3-jsonschema \
-  parallel gnuplot-nox groff-base
+  parallel gnuplot-nox groff-base lintian
 jobs=$(nproc)
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DTRAJ_WERROR=ON -DTRAJ_BUILD_BENCH=ON >/dev/null
 cmake --build build -j "$jobs"

@@ -47,6 +47,15 @@ if command -v python3 > /dev/null; then
 fi
 zcat "$root/usr/share/man/man1/traj.1.gz" | grep -q '^\.TH TRAJ 1' || fail "man page: no .TH"
 
+# lintian (Debian's package checker, when installed: scripts/test.sh installs it): no
+# error but the one that waits for the project's licence, no-copyright-file (no
+# copyright file can be written before the licence is chosen; docs/development.md "Install").
+if command -v lintian > /dev/null; then
+  lintian --no-tag-display-limit "$deb" > "$T/lintian" 2>&1 || true
+  errors=$(grep '^E: ' "$T/lintian" | grep -v ' no-copyright-file' || true)
+  [ -z "$errors" ] || fail "lintian: $errors"
+fi
+
 if command -v apt-get > /dev/null; then
   apt-get install --simulate "$deb" > "$T/apt" 2>&1 || fail "apt-get --simulate: $(tail -3 "$T/apt")"
   grep -q '^Inst traj ' "$T/apt" || fail "apt-get --simulate does not install traj: $(tail -3 "$T/apt")"
