@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "run_traj.hpp"
+#include "scratch_dir.hpp"
 
 namespace traj::test {
 namespace {
@@ -50,6 +51,13 @@ const Refused kRefused[] = {
      "traj: --vary-normal wind.from=90,5: wind.from cannot be varied in " + kGolf + ": wind is an array, not an object"},
     {"PlotPathThatCannotApply", {"plot", kGolf, "--vary", "wind.from=0,90"},
      "traj: --vary wind.from=0,90: wind.from cannot be varied in " + kGolf + ": wind is an array, not an object"},
+    // A path that needs another key the scenario lacks (a wind speed needs its direction).
+    {"MonteCarloPathThatNeedsAnother",
+     {"montecarlo", source_path("scenarios/rifle_65cm_g7.json"), "--samples", "40", "--vary-normal",
+      "launch.speed=2710,10", "--vary-normal", "wind.speed=5,2"},
+     "traj: --vary-normal wind.speed=5,2: wind.speed cannot be varied in " +
+         source_path("scenarios/rifle_65cm_g7.json") +
+         ": wind.from: required with speed (the direction the wind blows from)"},
     // A key that takes no number can never be varied.
     {"SweepFlagPath", {"sweep", kGolf, "--vary", "solver.numeric=0,1"},
      "traj: --vary solver.numeric=0,1: solver.numeric cannot be varied in " + kGolf +
@@ -104,15 +112,6 @@ TEST(StrictBatchTest, ValueErrorsStayEachPointsOwn) {
   EXPECT_NE(r.err.find("grid point 1 (launch.angle=95)"), std::string::npos) << r.err;
 }
 
-// A scratch directory, removed at the end.
-struct Scratch {
-  std::filesystem::path dir;
-  Scratch() {
-    dir = std::filesystem::temp_directory_path() / ("traj_strict_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-  }
-  ~Scratch() { std::filesystem::remove_all(dir); }
-};
 
 std::string read_all(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -122,7 +121,7 @@ std::string read_all(const std::filesystem::path& p) {
 }
 
 TEST(StrictBatchTest, OutputNamingAnInputIsRefused) {
-  Scratch t;
+  ScratchDir t{"strict"};
   const std::filesystem::path shot = t.dir / "shot.json";
   std::filesystem::copy_file(kGolf, shot);
   const std::string before = read_all(shot);
@@ -147,7 +146,7 @@ TEST(StrictBatchTest, OutputNamingAnInputIsRefused) {
 }
 
 TEST(StrictBatchTest, HeaderOnlyCsvIsNothingToPlot) {
-  Scratch t;
+  ScratchDir t{"strict"};
   const std::filesystem::path csv = t.dir / "empty.csv";
   std::ofstream(csv) << "t,x,y,z,vx,vy,vz,speed\n";
   const RunResult r = run_traj({"plot", "--csv", csv.string()});
