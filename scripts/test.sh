@@ -2,14 +2,16 @@
 # Builds traj and runs the whole test suite (README's second command; .ci/run calls it):
 # once in build/ (Release, with the benchmarks), then again in build-asan/ under
 # AddressSanitizer + UndefinedBehaviorSanitizer (docs/development.md "Sanitizers"),
-# then the libFuzzer targets, built with clang-14 in build-fuzz/, each for a
-# smoke run of 20000 inputs from its start corpus (docs/development.md "Fuzzing").
-# TRAJ_SKIP_ASAN=1 skips the sanitizer pass and TRAJ_SKIP_FUZZ=1 the fuzz smoke
+# then the C interface from 8 threads under ThreadSanitizer in build-tsan/
+# (tests/capi/check_tsan.sh), then the libFuzzer targets, built with clang-14 in
+# build-fuzz/, each for a smoke run of 20000 inputs from its start corpus
+# (docs/development.md "Fuzzing"). TRAJ_SKIP_ASAN=1 skips the sanitizer pass,
+# TRAJ_SKIP_TSAN=1 the ThreadSanitizer check and TRAJ_SKIP_FUZZ=1 the fuzz smoke
 # (a quick local run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/deps.sh libbenchmark-dev libboost-dev libxml2-utils chromium python3 python3-scipy python3-jsonschema \
-  parallel gnuplot-nox groff-base clang-14 libclang-rt-14-dev
+  parallel gnuplot-nox groff-base lintian clang-14 libclang-rt-14-dev
 jobs=$(nproc)
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DTRAJ_WERROR=ON -DTRAJ_BUILD_BENCH=ON >/dev/null
 cmake --build build -j "$jobs"
@@ -27,6 +29,12 @@ if [ "${TRAJ_SKIP_ASAN:-0}" != 1 ]; then
   # pass: under the sanitizers each of their ~130 traj starts costs 0.3 s, and
   # they test the docs, not memory safety (the CLI suites run here).
   ctest --test-dir build-asan -j "$jobs" --output-on-failure -E '^(doc_examples|manual\.examples)$'
+fi
+
+# The C interface from 8 threads at once under ThreadSanitizer (docs/development.md
+# "Sanitizers"): the libraries under traj.h only, in build-tsan/.
+if [ "${TRAJ_SKIP_TSAN:-0}" != 1 ]; then
+  bash tests/capi/check_tsan.sh . build-tsan
 fi
 
 if [ "${TRAJ_SKIP_FUZZ:-0}" != 1 ]; then
