@@ -23,6 +23,7 @@
 #include "traj/io/batch.hpp"
 #include "traj/io/error.hpp"
 #include "traj/io/samples.hpp"
+#include "traj/io/sobol.hpp"
 #include "traj/io/writers.hpp"
 #include "traj/batch.hpp"
 #include "traj/designs.hpp"
@@ -313,11 +314,25 @@ int run(const McOptions& o) {
     paths.push_back(u.path);
     what.push_back(u.what);
   }
-  const bool lhs = o.sampler == "lhs";
+  const bool lhs = o.sampler == "lhs", sobol = o.sampler == "sobol";
   if (lhs && (o.sensitivity || !o.until.empty())) {
     throw io::InputError(fmt::format("--sampler lhs does not take {}: its strata are those of the whole --samples "
                                      "(a stopped or rearranged run is no Latin hypercube)",
                                      o.sensitivity ? "--sensitivity" : "--until"));
+  }
+  if (sobol && (o.sensitivity || !o.until.empty())) {
+    throw io::InputError(fmt::format("--sampler sobol does not take {}: its points balance over the whole --samples "
+                                     "(a stopped or rearranged run loses the balance)",
+                                     o.sensitivity ? "--sensitivity" : "--until"));
+  }
+  if (sobol && params.size() > 1 + io::sobol_direction_numbers().size()) {
+    throw io::InputError(fmt::format("--sampler sobol: {} varied inputs, more than the {} dimensions of the built-in "
+                                     "direction numbers (data/sobol_joe_kuo.txt)",
+                                     params.size(), 1 + io::sobol_direction_numbers().size()));
+  }
+  if (sobol && o.samples > ScrambledSobol::kMaxPoints) {
+    throw io::InputError(fmt::format("--sampler sobol --samples {}: more than the 2^32 points of its direction numbers",
+                                     o.samples));
   }
   if (o.sensitivity) {
     if (params.empty()) throw io::InputError("--sensitivity: give the inputs to vary (--vary-normal, --vary-uniform)");
@@ -364,9 +379,12 @@ int run(const McOptions& o) {
   id.digest = varier.digest();
   id.seed = o.seed;
   for (const Uncertain& u : params) io::append_vary_identity(id.vary, u.path, u.normal, u.a, u.b);
-  if (lhs) id.vary = "lhs:" + id.vary;  // another design: other samples (the default's identity is as before)
+  // Another design: other samples (the default's identity is as before).
+  if (lhs || sobol) id.vary = o.sampler + ":" + id.vary;
   std::optional<LatinHypercube> hypercube;
   if (lhs) hypercube.emplace(o.seed, o.samples, params.size());
+  std::optional<ScrambledSobol> points;
+  if (sobol) points.emplace(io::sobol_direction_numbers(), params.size(), o.seed);
   id.samples = o.samples;
   id.shard_k = shard.k;
   id.shard_m = shard.m;
@@ -415,8 +433,8 @@ int run(const McOptions& o) {
           if (m == 1 || m == 2 + p) stream = params.size() + p;
         }
         const Uncertain& u = params[p];
-        if (hypercube) {  // the inverse CDF of the sample's stratified uniform
-          const double q = hypercube->uniform(r.sample, p);
+        if (hypercube || points) {  // the inverse CDF of the sample's stratified uniform or Sobol' point
+          const double q = hypercube ? hypercube->uniform(r.sample, p) : points->uniform(r.sample, p);
           r.values[p] = u.normal ? u.a + u.b * normal_quantile(q) : u.a + (u.b - u.a) * q;
           continue;
         }
@@ -574,8 +592,10 @@ Action setup_montecarlo(Command& app) {
       ->type_name("ZONE")
       ->allow_extra_args(false);
   sub->add_option("--sampler", opt->sampler,
-                  "random (independent draws; default) or lhs (Latin hypercube over the whole --samples)")
-      ->check(one_of({"random", "lhs"}));
+                  "random (independent draws; default), lhs (Latin hypercube over the whole --samples) or sobol "
+                  "(Sobol' points, Joe & Kuo's direction numbers, linear matrix scramble and digital shift from "
+                  "--seed; at most 64 varied inputs)")
+      ->check(one_of({"random", "lhs", "sobol"}));
   sub->add_flag("--sensitivity", opt->sensitivity,
                "Sobol' indices of each varied input for each figure (Saltelli's design, N (k + 2) runs; Jansen "
                "estimators; bootstrap intervals)");

@@ -1,7 +1,10 @@
 #include "traj/designs.hpp"
 
+#include <bit>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "traj/random.hpp"
@@ -11,7 +14,70 @@ namespace traj {
 namespace {
 // The counter streams of the permutations, apart from the parameters' draws (streams 2p, 2p + 1).
 constexpr std::uint64_t kPermutationStream = std::uint64_t{1} << 41;
+// The Sobol' scrambles' streams: 2p for dimension p's matrix (its row r as sample r), 2p + 1
+// for its digital shift.
+constexpr std::uint64_t kSobolStream = std::uint64_t{1} << 42;
 }  // namespace
+
+ScrambledSobol::ScrambledSobol(const std::vector<SobolDimension>& table, std::size_t params,
+                               std::optional<std::uint64_t> seed)
+    : v_(params), shift_(params, 0) {
+  if (params > 1 + table.size()) {
+    throw std::invalid_argument(std::to_string(params) + " dimensions, more than the " +
+                                std::to_string(1 + table.size()) + " of the direction numbers");
+  }
+  for (std::size_t p = 0; p < params; ++p) {
+    std::array<std::uint64_t, 32>& v = v_[p];  // v[k] = m_(k+1) / 2^(k+1) as 64 digits
+    if (p == 0) {
+      for (unsigned k = 0; k < 32; ++k) v[k] = std::uint64_t{1} << (63 - k);
+    } else {
+      const SobolDimension& d = table[p - 1];
+      const unsigned s = d.degree;
+      if (s == 0 || d.m.size() != s) {
+        throw std::invalid_argument("direction numbers of dimension " + std::to_string(p + 1));
+      }
+      for (unsigned k = 0; k < 32; ++k) {
+        if (k < s) {
+          v[k] = std::uint64_t{d.m[k]} << (63 - k);
+          continue;
+        }
+        // Sobol's recurrence: v_k = v_(k-s) ^ (v_(k-s) >> s) ^ sum_j a_j v_(k-j).
+        std::uint64_t x = v[k - s] ^ (v[k - s] >> s);
+        for (unsigned j = 1; j < s; ++j) {
+          if ((d.coefficients >> (s - 1 - j)) & 1U) x ^= v[k - j];
+        }
+        v[k] = x;
+      }
+    }
+    if (!seed) continue;
+    // The linear matrix scramble: digit r (r = 0 the first, bit 63) of L v is the parity of
+    // row r of L and v; row r has its diagonal and random digits 0..r-1.
+    std::array<std::uint64_t, 64> rows{};
+    for (unsigned r = 0; r < 64; ++r) {
+      const std::uint64_t earlier = r == 0 ? 0 : ~std::uint64_t{0} << (64 - r);  // digits 0..r-1
+      rows[r] = (counter_bits(*seed, r, kSobolStream + 2 * p) & earlier) | (std::uint64_t{1} << (63 - r));
+    }
+    for (std::uint64_t& x : v) {
+      std::uint64_t y = 0;
+      for (unsigned r = 0; r < 64; ++r) y |= static_cast<std::uint64_t>(std::popcount(rows[r] & x) & 1) << (63 - r);
+      x = y;
+    }
+    shift_[p] = counter_bits(*seed, 0, kSobolStream + 2 * p + 1);
+  }
+}
+
+std::uint64_t ScrambledSobol::digits(std::uint64_t i, std::size_t p) const {
+  const std::array<std::uint64_t, 32>& v = v_[p];
+  std::uint64_t x = shift_[p];
+  for (std::uint64_t g = i ^ (i >> 1), k = 0; g != 0 && k < 32; g >>= 1, ++k) {  // the Gray code of i
+    if (g & 1U) x ^= v[k];
+  }
+  return x;
+}
+
+double ScrambledSobol::uniform(std::uint64_t i, std::size_t p) const {
+  return static_cast<double>(((digits(i, p) >> 12) << 1) | 1U) * 0x1.0p-53;
+}
 
 LatinHypercube::LatinHypercube(std::uint64_t seed, std::uint64_t n, std::size_t params)
     : seed_(seed), n_(n), strata_(params) {

@@ -1,6 +1,7 @@
 // montecarlo --sampler lhs: a Latin hypercube over the whole --samples. Its mean agrees with
 // the independent draws' within their interval and is closer to the closed-form mean; its
-// shards merge to the single run; it refuses what would break its strata.
+// shards merge to the single run; it refuses what would break its strata. --sampler sobol:
+// scrambled Sobol' points, the same checks against the hypercube and the independent draws.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -102,8 +103,82 @@ TEST(SamplerCliTest, RefusedWhereTheStrataWouldBreak) {
     EXPECT_EQ(r.rc, 2) << other;
     EXPECT_EQ(r.err.rfind(std::string("traj: --sampler lhs does not take ") + other, 0), 0u) << r.err;
   }
-  const RunResult r = run_traj({"montecarlo", vacuum_scenario(), "--samples", "10", "--sampler", "sobol"});
+  const RunResult r = run_traj({"montecarlo", vacuum_scenario(), "--samples", "10", "--sampler", "halton"});
   EXPECT_EQ(r.rc, 2);
+}
+
+json two_inputs(const std::string& sampler, int seed) {
+  const RunResult r =
+      run_traj({"montecarlo", vacuum_scenario(), "--samples", "256", "--seed", std::to_string(seed), "--sampler",
+                sampler, "--vary-normal", "launch.speed=50,0.5", "--vary-normal", "launch.angle=30,1"});
+  EXPECT_EQ(r.rc, 0) << r.err;
+  return json::parse(r.out)["range"];
+}
+
+TEST(SamplerCliTest, SobolMeanAgreesWithTheHypercubeAndBeatsRandom) {
+  // v ~ N(50, 0.5), theta ~ N(30 deg, 1 deg): E[R] = (v0^2 + sd_v^2) sin(2 theta0) exp(-2 sd_theta^2) / g.
+  const double sd_theta = 3.14159265358979323846 / 180.0;
+  const double truth =
+      (2500.0 + 0.25) * std::sin(3.14159265358979323846 / 3.0) * std::exp(-2.0 * sd_theta * sd_theta) / 9.8;
+  double random2 = 0.0, lhs2 = 0.0, sobol2 = 0.0;
+  constexpr int kSeeds = 20;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const json a = two_inputs("random", seed), b = two_inputs("lhs", seed), c = two_inputs("sobol", seed);
+    random2 += std::pow(a["mean"].get<double>() - truth, 2);
+    lhs2 += std::pow(b["mean"].get<double>() - truth, 2);
+    sobol2 += std::pow(c["mean"].get<double>() - truth, 2);
+    // The same mean: each inside the other's 95 % interval. Both are far nearer the truth than
+    // the (independent-draw) intervals' half-width, about 0.7 m: no seed may miss.
+    EXPECT_LE(b["mean_lo"].get<double>(), c["mean"].get<double>()) << seed;
+    EXPECT_LE(c["mean"].get<double>(), b["mean_hi"].get<double>()) << seed;
+    EXPECT_LE(c["mean_lo"].get<double>(), b["mean"].get<double>()) << seed;
+    EXPECT_LE(b["mean"].get<double>(), c["mean_hi"].get<double>()) << seed;
+  }
+  const double random_rms = std::sqrt(random2 / kSeeds), lhs_rms = std::sqrt(lhs2 / kSeeds),
+               sobol_rms = std::sqrt(sobol2 / kSeeds);
+  std::printf("rms error of the mean over %d seeds, 256 samples, two inputs: random %.4g m, lhs %.4g m, "
+              "sobol %.4g m\n",
+              kSeeds, random_rms, lhs_rms, sobol_rms);
+  EXPECT_LT(sobol_rms, random_rms / 10.0);  // measured: random 0.37 m, lhs 0.015 m, sobol 0.0095 m
+}
+
+TEST(SamplerCliTest, SobolShardsMergeToTheSingleRun) {
+  const std::vector<std::string> run = {"montecarlo",    vacuum_scenario(),    "--samples",
+                                        "300",           "--sampler",          "sobol",
+                                        "--vary-normal", "launch.speed=50,0.5", "--vary-uniform",
+                                        "launch.angle=29,31"};
+  const RunResult single = run_traj(run);
+  ASSERT_EQ(single.rc, 0) << single.err;
+  EXPECT_EQ(json::parse(single.out)["vary"], "sobol:launch.speed~normal(50 0.5);launch.angle~uniform(29 31)");
+  std::vector<std::string> merge = {"montecarlo", "--merge"};
+  for (int k = 0; k < 3; ++k) {
+    const std::string out =
+        (std::filesystem::temp_directory_path() / ("traj_sampler_sobol" + std::to_string(k) + ".jsonl")).string();
+    std::vector<std::string> a = run;
+    a.insert(a.end(), {"--shard", std::to_string(k) + "/3", "--samples-out", out});
+    ASSERT_EQ(run_traj(a).rc, 0);
+    merge.push_back(out);
+  }
+  const RunResult m = run_traj(merge);
+  ASSERT_EQ(m.rc, 0) << m.err;
+  EXPECT_EQ(json::parse(m.out)["range"], json::parse(single.out)["range"]);
+}
+
+TEST(SamplerCliTest, SobolRefusesWhatLhsRefusesAndMoreThan64Inputs) {
+  for (const char* other : {"--until", "--sensitivity"}) {
+    std::vector<std::string> a = {"montecarlo", vacuum_scenario(), "--samples", "100", "--sampler", "sobol",
+                                  "--vary-normal", "launch.speed=50,0.5", other};
+    if (std::string(other) == "--until") a.push_back("range.mean=1");
+    const RunResult r = run_traj(a);
+    EXPECT_EQ(r.rc, 2) << other;
+    EXPECT_EQ(r.err.rfind(std::string("traj: --sampler sobol does not take ") + other, 0), 0u) << r.err;
+  }
+  std::vector<std::string> a = {"montecarlo", vacuum_scenario(), "--samples", "100", "--sampler", "sobol"};
+  for (int k = 0; k < 65; ++k) a.insert(a.end(), {"--vary-normal", "launch.speed=50,0.5"});
+  const RunResult r = run_traj(a);
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(r.err.rfind("traj: --sampler sobol: 65 varied inputs, more than the 64 dimensions", 0), 0u) << r.err;
+  EXPECT_TRUE(r.out.empty());
 }
 
 }  // namespace
