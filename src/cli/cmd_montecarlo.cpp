@@ -5,6 +5,7 @@
 // per-sample files reproduces the single run's statistics bit for bit
 // (statistics are computed in sample order from the values as printed).
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <memory>
 #include <functional>
@@ -363,6 +364,11 @@ int run(const McOptions& o) {
   if (params.empty()) {  // a run, not an error; but every sample is the nominal scenario
     fmt::print(stderr, "traj: warning: --samples {}: no --vary-normal or --vary-uniform, so every sample is the same "
                        "scenario\n", o.samples);
+  }
+  if (sobol && (o.samples & (o.samples - 1)) != 0) {  // a run, but the points' balance is that of 2^m
+    fmt::print(stderr, "traj: warning: --sampler sobol --samples {}: not a power of 2, so the points lose part "
+                       "of their balance (the mean converges faster at 2^m samples, e.g. {})\n",
+               o.samples, std::uint64_t{1} << std::bit_width(o.samples - 1));
   }
   const io::Scenario& base = varier.base();
   std::vector<io::StopRule> rules;

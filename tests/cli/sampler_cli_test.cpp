@@ -112,6 +112,7 @@ json two_inputs(const std::string& sampler, int seed) {
       run_traj({"montecarlo", vacuum_scenario(), "--samples", "256", "--seed", std::to_string(seed), "--sampler",
                 sampler, "--vary-normal", "launch.speed=50,0.5", "--vary-normal", "launch.angle=30,1"});
   EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(r.err, "");  // 256 = 2^8: no warning
   return json::parse(r.out)["range"];
 }
 
@@ -149,6 +150,8 @@ TEST(SamplerCliTest, SobolShardsMergeToTheSingleRun) {
                                         "launch.angle=29,31"};
   const RunResult single = run_traj(run);
   ASSERT_EQ(single.rc, 0) << single.err;
+  EXPECT_EQ(single.err, "traj: warning: --sampler sobol --samples 300: not a power of 2, so the points lose part of "
+                        "their balance (the mean converges faster at 2^m samples, e.g. 512)\n");
   EXPECT_EQ(json::parse(single.out)["vary"], "sobol:launch.speed~normal(50 0.5);launch.angle~uniform(29 31)");
   std::vector<std::string> merge = {"montecarlo", "--merge"};
   for (int k = 0; k < 3; ++k) {
