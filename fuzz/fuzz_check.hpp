@@ -32,16 +32,19 @@ inline void check_json_numbers(const nlohmann::json& j, bool allow_null, std::st
 }
 
 // A summary object: nulls only where the run says why (impact, time_of_flight
-// and range without status impact, apex when the body never rose, anything
-// with non_finite); an impact only with status impact; the final state always.
+// and range without status impact, target without status target, apex when
+// the body never rose, anything with non_finite); an impact only with status
+// impact, a target point only with status target; the final state always.
 inline void check_summary_json(const nlohmann::json& s, std::string_view line) {
   const std::string status = s.value("status", "");
   const bool degraded = status == "non_finite";
   check(s.contains("final") && s["final"].is_object(), "summary without a final state", line);
   check(!s.contains("impact") || s["impact"].is_object() == (status == "impact"), "impact without status impact", line);
+  check(!s.contains("target") || s["target"].is_object() == (status == "target"), "target without status target", line);
   for (const auto& [k, v] : s.items()) {
-    const bool may_be_null =
-        degraded || k == "apex" || (status != "impact" && (k == "impact" || k == "time_of_flight" || k == "range"));
+    const bool may_be_null = degraded || k == "apex" ||
+                             (status != "impact" && (k == "impact" || k == "time_of_flight" || k == "range")) ||
+                             (status != "target" && k == "target");
     if (v.is_null()) {
       check(may_be_null, "null summary field the run does not explain", line);
       continue;

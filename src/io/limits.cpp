@@ -36,6 +36,12 @@ std::optional<std::string> incomplete_reason(const Scenario& s, const Summary& s
   switch (sum.status) {
     case Status::max_time:
       if (s.explicit_max_time) return std::nullopt;
+      if (!s.problem.target.ground && s.problem.target.distance) {
+        return fmt::format("stopped at the default solver.max_time {:g} s before reaching the target plane at {} "
+                           "(a shooter's scenario has no ground; set solver.max_time to fly longer, or give "
+                           "target.height for a ground)",
+                           solver.max_time, detail::show_quantity(*s.problem.target.distance, Dim::length, s.units));
+      }
       if (!s.problem.target.ground) {
         return fmt::format("stopped at the default solver.max_time {:g} s: a shooter's scenario has no ground (give "
                            "target.distance for a target plane, or target.height for a ground)",

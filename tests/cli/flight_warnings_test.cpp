@@ -51,6 +51,26 @@ TEST(FlightWarningsTest, AForgottenAngleIsALevelLaunchFromTheGround) {
             "(give launch.angle above 0, or launch.height above target.height)");
 }
 
+// Found by fuzz_pipeline: a target plate beyond what the default max_time flies
+// (an 8000 yd plate) is incomplete, and the line says so, not "give target.distance".
+TEST(FlightWarningsTest, ATargetPlateBeyondTheDefaultMaxTimeIsIncomplete) {
+  const RunResult r = run_traj(
+      {"summary", "-"},
+      R"({"units":"english","body":{"mass":"168 gr","diameter":"0.308 in"},"drag":{"model":"G1","bc":0.924},)"
+      R"("launch":{"speed":2650,"sight_height":"1.5 in","zero":"1009 yd"},"target":{"distance":"8000 yd"}})");
+  EXPECT_EQ(r.rc, 5);
+  EXPECT_NE(r.out.find(R"("status":"max_time")"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(R"("target":null)"), std::string::npos) << r.out;
+  const std::string line = only_line(r);
+  EXPECT_EQ(line.rfind("traj: warning: -: scenario1: incomplete (max_time): stopped at the default solver.max_time ", 0),
+            0u)
+      << line;
+  EXPECT_NE(line.find(" s before reaching the target plane at 24000 ft (a shooter's scenario has no ground; set "
+                      "solver.max_time to fly longer, or give target.height for a ground)"),
+            std::string::npos)
+      << line;
+}
+
 struct Implausible {
   const char* name;
   std::string json;
