@@ -27,8 +27,10 @@ if [ "${TRAJ_SKIP_ASAN:-0}" != 1 ]; then
   cmake --build build-asan -j "$jobs"
   # The documentation and manual examples are checked once, in the Release
   # pass: under the sanitizers each of their ~130 traj starts costs 0.3 s, and
-  # they test the docs, not memory safety (the CLI suites run here).
-  ctest --test-dir build-asan -j "$jobs" --output-on-failure -E '^(doc_examples|manual\.examples)$'
+  # they test the docs, not memory safety (the CLI suites run here). So is the
+  # progress line's test: it sweeps until 4 % of 3 million points have passed,
+  # 1.5 s in Release and 87 s under the sanitizers (measured in .ci/run).
+  ctest --test-dir build-asan -j "$jobs" --output-on-failure -E '^(doc_examples|manual\.examples|ProgressTest\..*)$'
 fi
 
 # The C interface from 8 threads at once under ThreadSanitizer (docs/development.md
