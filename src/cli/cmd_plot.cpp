@@ -8,8 +8,10 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "output.hpp"
+#include "traj/io/batch.hpp"
 #include "traj/io/columns.hpp"
 #include "traj/io/error.hpp"
+#include "traj/io/samples.hpp"
 #include "traj/io/svg.hpp"
 #include "usage.hpp"
 #include "vary.hpp"
@@ -30,6 +32,8 @@ struct PlotOptions {
   bool equal = false;
   std::string csv;  // plot this trajectory CSV instead of solving scenarios
   std::vector<std::string> vary;  // a sweep: one curve per grid point of one scenario
+  std::string montecarlo;          // plot this montecarlo --samples-out file instead of solving scenarios
+  std::vector<std::string> hit;    // its --hit zones
   std::string output;
 };
 
@@ -113,6 +117,52 @@ int run_csv(const PlotOptions& o) {
   return kOk;
 }
 
+// --montecarlo: the records of a montecarlo --samples-out file (JSON Lines), in the units they
+// were written in (all the same).
+std::vector<io::SampleRecord> read_samples(const std::string& file, io::UnitSystem& units) {
+  io::DocumentReader reader(file);
+  std::vector<io::SampleRecord> out;
+  io::Document d;
+  while (reader.next(d)) {
+    const std::string where = d.line > 0 ? fmt::format("{}:{}", io::clip(file), d.line) : io::clip(file);
+    std::optional<io::RunIdentity> id;
+    out.push_back(io::parse_sample_json(d.text, where, id));
+    if (out.size() == 1) units = out.front().units;
+    if (out.back().units != units) {
+      throw io::InputError(fmt::format("{}: units {}, unlike the first record's {}", where,
+                                       io::to_string(out.back().units), io::to_string(units)));
+    }
+  }
+  if (out.empty()) throw io::InputError(fmt::format("{}: no sample records: nothing to plot", io::clip(file)));
+  return out;
+}
+
+// --montecarlo: the landing ellipse (or the target plane's) of a Monte Carlo run's samples.
+int run_montecarlo(const PlotOptions& o) {
+  if (!o.input.files.empty() || !o.input.sets.empty() || !o.csv.empty() || !o.vary.empty()) {
+    throw io::InputError("--montecarlo: plot either a samples file or scenarios (files, --set, --csv, --vary), not both");
+  }
+  if (o.view != "side" || !o.x_column.empty() || !o.y_column.empty() || !o.units.empty()) {
+    throw io::InputError("--montecarlo: the picture's axes and units are the samples' (no --view, --x, --y, --units)");
+  }
+  io::UnitSystem units = io::UnitSystem::si;
+  const std::vector<io::SampleRecord> records = read_samples(o.montecarlo, units);
+  std::vector<io::HitZone> zones;
+  for (const std::string& h : o.hit) zones.push_back(io::parse_hit_zone(h, units));
+  const io::ScatterPlot plot = io::samples_scatter(records, units, zones, io::clip(o.montecarlo));
+  io::PlotOptions po;
+  po.x_label = plot.x_label;
+  po.y_label = plot.y_label;
+  po.width = o.width;
+  po.height = o.height;
+  po.y_down = true;  // seen from above (+z right of the line of fire) or from behind the gun (drop down)
+  po.title = !o.title.empty() ? o.title
+                              : fmt::format("{} Monte Carlo samples",
+                                            o.montecarlo == "-" ? "stdin" : std::filesystem::path(o.montecarlo).stem().string());
+  write_output(o.output, io::write_scatter_svg(plot, po));
+  return kOk;
+}
+
 // --vary: the scenarios of a sweep grid, each named by its values ("launch.angle=30").
 constexpr std::size_t kMaxCurves = 1000;
 
@@ -141,7 +191,10 @@ std::vector<io::Scenario> sweep_scenarios(const PlotOptions& o) {
 int run(const PlotOptions& o) {
   std::vector<std::string> inputs = o.input.files;
   inputs.push_back(o.csv);
+  inputs.push_back(o.montecarlo);
   refuse_overwriting_inputs(o.output, inputs, "-o");
+  if (!o.hit.empty() && o.montecarlo.empty()) throw io::InputError("--hit draws a zone of a --montecarlo picture");
+  if (!o.montecarlo.empty()) return run_montecarlo(o);
   if (!o.csv.empty()) return run_csv(o);
   const io::TrajectoryColumn& xc = column(!o.x_column.empty() ? o.x_column : "x");
   const io::TrajectoryColumn& yc = column(!o.y_column.empty() ? o.y_column : (o.view == "top" ? "z" : "y"));
@@ -200,6 +253,16 @@ Action setup_plot(Command& app) {
   sub->add_option("--csv", opt->csv,
                   "Plot a trajectory CSV (traj run's output; a 'scenario' column splits the curves) instead of "
                   "solving scenarios; '-' reads stdin. Units: the header's (--header-units), else --units, else none");
+  sub->add_option("--montecarlo", opt->montecarlo,
+                  "Draw a montecarlo --samples-out file (JSON Lines; '-' reads stdin) instead of solving scenarios: "
+                  "the landing points (or the hits on the target plane), their 1-, 2- and 3-sigma ellipses and "
+                  "centre, and the pad (or the point of aim)")
+      ->type_name("FILE");
+  sub->add_option("--hit", opt->hit,
+                  "With --montecarlo: draw a zone, as montecarlo --hit takes it (target.circle=R, target.rect=W,H, "
+                  "ground.circle=R[@X,Z], ground.polygon=X,Z;X,Z;X,Z...); repeatable")
+      ->type_name("ZONE")
+      ->allow_extra_args(false);
   sub->add_option("--vary", opt->vary,
                   "Draw a sweep of one scenario: key.path=start:stop:step or key.path=a,b,c (repeat for a grid), "
                   "one curve per point")

@@ -5,10 +5,14 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <numbers>
+#include <utility>
 
 #include <fmt/format.h>
 
+#include "sight_fields.hpp"
 #include "traj/io/error.hpp"
+#include "traj/io/units.hpp"
 
 namespace traj::io {
 
@@ -204,28 +208,15 @@ std::string diamond(double u, double v) {
 }
 }  // namespace
 
-std::string write_svg(const std::vector<PlotSeries>& series, const PlotOptions& o) {
-  const PlotOptions opt = sized(o);
+namespace {
+// The picture's start: the document, its background, grid, frame, ticks, axis labels and
+// title, for data spanning [xmin, xmax] x [ymin, ymax]; the scales that place the data.
+struct Canvas {
+  PlotFrame f;
+  Scale sx, sy;
+};
+Canvas begin_picture(std::string& out, const PlotOptions& opt, double xmin, double xmax, double ymin, double ymax) {
   const PlotFrame f = plot_frame(opt);
-
-  // Data ranges over every finite point and marker.
-  double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
-  const auto extend = [&](const PlotPoint& p) {
-    if (!drawable(p)) return;
-    xmin = std::min(xmin, p.x);
-    xmax = std::max(xmax, p.x);
-    ymin = std::min(ymin, p.y);
-    ymax = std::max(ymax, p.y);
-  };
-  bool any_apex = false, any_impact = false, any_event = false;
-  for (const PlotSeries& s : series) {
-    for (const PlotPoint& p : s.points) extend(p);
-    if (s.apex) extend(*s.apex), any_apex = true;
-    if (s.impact) extend(*s.impact), any_impact = true;
-    for (const PlotEvent& e : s.events) extend(e.at), any_event = any_event || drawable(e.at);
-  }
-  if (xmin > xmax) xmin = 0.0, xmax = 1.0, ymin = 0.0, ymax = 1.0;  // nothing to draw
-
   Scale sx{nice_ticks(xmin, xmax, 8), f.left + kPad, f.left + f.width - kPad};
   Scale sy{nice_ticks(ymin, ymax, 6), f.top + f.height - kPad, f.top + kPad};
   if (opt.y_down) std::swap(sy.p0, sy.p1);  // the lowest value at the top
@@ -240,7 +231,6 @@ std::string write_svg(const std::vector<PlotSeries>& series, const PlotOptions& 
     }
   }
 
-  std::string out;
   out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   put(out,
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
@@ -292,6 +282,52 @@ std::string write_svg(const std::vector<PlotSeries>& series, const PlotOptions& 
       px(0.5 * opt.width));
   xml(out, opt.title);
   out += "</text>\n";
+
+  return Canvas{f, sx, sy};
+}
+// The legend's top left corner, px, for a w x h legend: the corner of the frame that hides the
+// fewest of the points `placed` (px; top right on a tie, then top left, ...).
+std::pair<double, double> legend_corner(const PlotFrame& f, double w, double h, const std::vector<PlotPoint>& placed) {
+  const double left = f.left + 8.0, right = std::max(left, f.left + f.width - 8.0 - w);
+  const double top = f.top + 8.0, low = std::max(top, f.top + f.height - 8.0 - h);
+  const std::array<std::array<double, 2>, 4> corners{{{right, top}, {left, top}, {right, low}, {left, low}}};
+  std::size_t best = 0, best_hidden = std::numeric_limits<std::size_t>::max();
+  for (std::size_t c = 0; c < corners.size(); ++c) {
+    const double cx = corners[c][0], cy = corners[c][1];
+    const auto hidden = static_cast<std::size_t>(std::count_if(placed.begin(), placed.end(), [&](const PlotPoint& p) {
+      return p.x >= cx - kPad && p.x <= cx + w + kPad && p.y >= cy - kPad && p.y <= cy + h + kPad;
+    }));
+    if (hidden < best_hidden) best = c, best_hidden = hidden;
+  }
+  return {corners[best][0], corners[best][1]};
+}
+}  // namespace
+
+std::string write_svg(const std::vector<PlotSeries>& series, const PlotOptions& o) {
+  const PlotOptions opt = sized(o);
+
+  // Data ranges over every finite point and marker.
+  double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
+  const auto extend = [&](const PlotPoint& p) {
+    if (!drawable(p)) return;
+    xmin = std::min(xmin, p.x);
+    xmax = std::max(xmax, p.x);
+    ymin = std::min(ymin, p.y);
+    ymax = std::max(ymax, p.y);
+  };
+  bool any_apex = false, any_impact = false, any_event = false;
+  for (const PlotSeries& s : series) {
+    for (const PlotPoint& p : s.points) extend(p);
+    if (s.apex) extend(*s.apex), any_apex = true;
+    if (s.impact) extend(*s.impact), any_impact = true;
+    for (const PlotEvent& e : s.events) extend(e.at), any_event = any_event || drawable(e.at);
+  }
+  if (xmin > xmax) xmin = 0.0, xmax = 1.0, ymin = 0.0, ymax = 1.0;  // nothing to draw
+
+  std::string out;
+  const Canvas canvas = begin_picture(out, opt, xmin, xmax, ymin, ymax);
+  const PlotFrame& f = canvas.f;
+  const Scale &sx = canvas.sx, &sy = canvas.sy;
 
   // The curves.
   for (std::size_t i = 0; i < series.size(); ++i) {
@@ -367,29 +403,18 @@ std::string write_svg(const std::vector<PlotSeries>& series, const PlotOptions& 
   if (rows > 0) {
     const double w = 8.0 + 24.0 + 6.0 + kCharWidth * static_cast<double>(widest) + 8.0;
     const double h = 6.0 + kLegendRow * static_cast<double>(rows) + 4.0;
-    // The corner that hides the fewest points (top right on a tie, then top left, ...).
-    const double left = f.left + 8.0, right = std::max(left, f.left + f.width - 8.0 - w);
-    const double top = f.top + 8.0, low = std::max(top, f.top + f.height - 8.0 - h);
-    const std::array<std::array<double, 2>, 4> corners{{{right, top}, {left, top}, {right, low}, {left, low}}};
-    std::size_t best = 0, best_hidden = std::numeric_limits<std::size_t>::max();
-    for (std::size_t c = 0; c < corners.size(); ++c) {
-      // Plain variables, not a structured binding: clang 14 (the fuzz build) cannot capture those.
-      const double cx = corners[c][0], cy = corners[c][1];
-      std::size_t hidden = 0;
-      const auto count = [&](const PlotPoint& p) {
-        if (!drawable(p)) return;
-        const double u = sx(p.x), v = sy(p.y);
-        if (u >= cx - kPad && u <= cx + w + kPad && v >= cy - kPad && v <= cy + h + kPad) ++hidden;
-      };
-      for (const PlotSeries& s : series) {
-        for (const PlotPoint& p : s.points) count(p);
-        if (s.apex) count(*s.apex);
-        if (s.impact) count(*s.impact);
-        for (const PlotEvent& e : s.events) count(e.at);
-      }
-      if (hidden < best_hidden) best = c, best_hidden = hidden;
+    std::vector<PlotPoint> placed;  // every drawn point, px
+    const auto count = [&](const PlotPoint& p) {
+      if (drawable(p)) placed.push_back({sx(p.x), sy(p.y)});
+    };
+    for (const PlotSeries& s : series) {
+      for (const PlotPoint& p : s.points) count(p);
+      if (s.apex) count(*s.apex);
+      if (s.impact) count(*s.impact);
+      for (const PlotEvent& e : s.events) count(e.at);
     }
-    const double lx = corners[best][0], ly = corners[best][1];
+    const std::pair<double, double> corner = legend_corner(f, w, h, placed);
+    const double lx = corner.first, ly = corner.second;
     out += "<g class=\"legend\">\n";
     put(out,
         "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#ffffff\" fill-opacity=\"0.85\" "
@@ -495,6 +520,218 @@ std::vector<PlotSeries> csv_series(const CsvTable& t, std::string_view x, std::s
       }
     }
   }
+  return out;
+}
+
+}  // namespace traj::io
+
+namespace traj::io {
+
+namespace {
+constexpr std::string_view kSampleColour = "#1f77b4";
+constexpr std::array<std::string_view, 3> kSigmaColours{"#d62728", "#ff7f0e", "#9467bd"};  // 1, 2, 3 sigma
+constexpr std::string_view kZoneColour = "#2ca02c";
+constexpr double kSampleRadius = 2.0;       // px
+constexpr std::size_t kEllipseVertices = 180;
+constexpr std::size_t kCircleVertices = 96;
+
+// The k-sigma ellipse of `e` as a closed polygon, data units.
+std::vector<PlotPoint> ellipse_outline(const Ellipse& e, double k) {
+  std::vector<PlotPoint> out;
+  const double c = std::cos(e.angle), s = std::sin(e.angle);
+  for (std::size_t i = 0; i < kEllipseVertices; ++i) {
+    const double t = 2.0 * std::numbers::pi * static_cast<double>(i) / static_cast<double>(kEllipseVertices);
+    const double u = k * e.major * std::cos(t), v = k * e.minor * std::sin(t);
+    out.push_back({e.mean_a + u * c - v * s, e.mean_b + u * s + v * c});
+  }
+  return out;
+}
+
+// A closed path through the points, px.
+template <class Map>
+std::string closed_path(const std::vector<PlotPoint>& pts, const Map& at) {
+  std::string d;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const PlotPoint p = at(pts[i]);
+    put(d, "{}{},{}", i ? 'L' : 'M', px(p.x), px(p.y));
+  }
+  return d + "Z";
+}
+}  // namespace
+
+PlotZone zone_outline(const HitZone& z) {
+  PlotZone out{z.text, {}};
+  switch (z.shape) {
+    case HitZone::Shape::circle:
+      for (std::size_t i = 0; i < kCircleVertices; ++i) {
+        const double t = 2.0 * std::numbers::pi * static_cast<double>(i) / static_cast<double>(kCircleVertices);
+        out.outline.push_back({z.cx + z.radius * std::cos(t), z.cz + z.radius * std::sin(t)});
+      }
+      break;
+    case HitZone::Shape::rect: {
+      const double w = 0.5 * z.width, h = 0.5 * z.height;
+      out.outline = {{-w, -h}, {w, -h}, {w, h}, {-w, h}};
+      break;
+    }
+    case HitZone::Shape::polygon:
+      for (const auto& [x, zz] : z.vertices) out.outline.push_back({x, zz});
+      break;
+  }
+  return out;
+}
+
+ScatterPlot samples_scatter(const std::vector<SampleRecord>& records, UnitSystem u, const std::vector<HitZone>& zones,
+                            const std::string& where) {
+  ScatterPlot plot;
+  const bool target = std::any_of(records.begin(), records.end(), [](const SampleRecord& r) { return r.has_target; });
+  DispersionAccumulator d;
+  for (const SampleRecord& r : records) {
+    if (!r.status) continue;
+    // As SampleStatistics::add takes them for its ellipse.
+    const double a = target ? r.target_windage : r.impact_x, b = target ? r.target_drop : r.impact_z;
+    if (*r.status != (target ? Status::target : Status::impact) || !std::isfinite(a) || !std::isfinite(b)) continue;
+    plot.points.push_back({a, b});
+    d.add(a, b);
+  }
+  if (plot.points.empty()) {
+    throw InputError(fmt::format("{}: none of its {} sample records {}: nothing to plot", where, records.size(),
+                                 target ? "reached the target plane" : "landed (status impact)"));
+  }
+  plot.ellipse = d.ellipse();
+  if (target) {
+    const std::string_view unit = detail::small_length(u);
+    plot.x_label = fmt::format("windage ({})", unit);
+    plot.y_label = fmt::format("drop ({})", unit);
+    plot.origin_name = "point of aim";
+  } else {
+    const std::string_view unit = unit_symbol(Dim::length, u);
+    plot.x_label = fmt::format("downrange x ({})", unit);
+    plot.y_label = fmt::format("lateral z ({})", unit);
+    plot.origin_name = "pad (launch point)";
+  }
+  for (const HitZone& z : zones) {
+    if (z.target != target) {
+      throw InputError(fmt::format("--hit {}: a zone on the {}, but the samples of {} are on the {}", z.text,
+                                   z.target ? "target plane" : "ground", where,
+                                   target ? "target plane" : "ground (no target plane)"));
+    }
+    plot.zones.push_back(zone_outline(z));
+  }
+  return plot;
+}
+
+std::string write_scatter_svg(const ScatterPlot& plot, const PlotOptions& o) {
+  PlotOptions opt = sized(o);
+  opt.equal_scale = true;  // the ellipses' true shapes
+  const Ellipse& e = plot.ellipse;
+  const bool has_ellipse = std::isfinite(e.major) && std::isfinite(e.minor) && std::isfinite(e.angle) &&
+                           std::isfinite(e.mean_a) && std::isfinite(e.mean_b);
+  std::array<std::vector<PlotPoint>, 3> ellipses;
+  if (has_ellipse) {
+    for (std::size_t k = 0; k < ellipses.size(); ++k) ellipses[k] = ellipse_outline(e, static_cast<double>(k + 1));
+  }
+
+  double xmin = 0.0, xmax = 0.0, ymin = 0.0, ymax = 0.0;  // the origin is always drawn
+  const auto extend = [&](const PlotPoint& p) {
+    if (!drawable(p)) return;
+    xmin = std::min(xmin, p.x);
+    xmax = std::max(xmax, p.x);
+    ymin = std::min(ymin, p.y);
+    ymax = std::max(ymax, p.y);
+  };
+  for (const PlotPoint& p : plot.points) extend(p);
+  for (const auto& el : ellipses)
+    for (const PlotPoint& p : el) extend(p);
+  for (const PlotZone& z : plot.zones)
+    for (const PlotPoint& p : z.outline) extend(p);
+
+  std::string out;
+  const Canvas canvas = begin_picture(out, opt, xmin, xmax, ymin, ymax);
+  const PlotFrame& f = canvas.f;
+  const Scale &sx = canvas.sx, &sy = canvas.sy;
+  const auto at = [&](const PlotPoint& p) { return PlotPoint{sx(p.x), sy(p.y)}; };
+
+  for (std::size_t i = 0; i < plot.zones.size(); ++i) {
+    out += "<path class=\"zone\" data-name=\"";
+    xml(out, plot.zones[i].name);
+    put(out, "\" fill=\"{}\" fill-opacity=\"0.08\" stroke=\"{}\" stroke-width=\"1.5\" stroke-dasharray=\"6 3\" d=\"{}\"/>\n",
+        kZoneColour, kZoneColour, closed_path(plot.zones[i].outline, at));
+  }
+  std::vector<PlotPoint> placed;  // px, for the legend
+  put(out, "<g class=\"samples\" fill=\"{}\" data-count=\"{}\">\n", kSampleColour, plot.points.size());
+  for (const PlotPoint& p : plot.points) {
+    if (!drawable(p)) continue;
+    placed.push_back(at(p));
+    put(out, "<circle cx=\"{}\" cy=\"{}\" r=\"{}\"/>\n", px(placed.back().x), px(placed.back().y), kSampleRadius);
+  }
+  out += "</g>\n";
+  if (has_ellipse) {
+    for (std::size_t k = 0; k < ellipses.size(); ++k) {
+      const double sigma = static_cast<double>(k + 1);
+      put(out,
+          "<path class=\"ellipse\" data-sigma=\"{}\" data-major=\"{}\" data-minor=\"{}\" fill=\"none\" stroke=\"{}\" "
+          "stroke-width=\"{}\" d=\"{}\"/>\n",
+          k + 1, sigma * e.major, sigma * e.minor, kSigmaColours[k], kLineWidth, closed_path(ellipses[k], at));
+      for (const PlotPoint& p : ellipses[k]) placed.push_back(at(p));
+    }
+    const PlotPoint c = at({e.mean_a, e.mean_b});
+    const double r = kMarker + 1.0;
+    put(out,
+        "<path class=\"centre\" data-x=\"{}\" data-y=\"{}\" stroke=\"#000000\" stroke-width=\"2\" "
+        "d=\"M{},{}L{},{}M{},{}L{},{}\"/>\n",
+        e.mean_a, e.mean_b, px(c.x - r), px(c.y - r), px(c.x + r), px(c.y + r), px(c.x - r), px(c.y + r), px(c.x + r),
+        px(c.y - r));
+  }
+  const PlotPoint origin = at({0.0, 0.0});
+  put(out, "<path class=\"origin\" d=\"{}\" fill=\"#000000\" stroke=\"#000000\" stroke-width=\"1\"/>\n",
+      diamond(origin.x, origin.y));
+  placed.push_back(origin);
+
+  // Legend: a swatch (SVG, drawn at the row's centre (u, v)) and a label per row.
+  struct Row {
+    std::string swatch, label;
+  };
+  std::vector<Row> rows;
+  rows.push_back({fmt::format("<circle cx=\"{{u}}\" cy=\"{{v}}\" r=\"{}\" fill=\"{}\"/>", kMarker - 1.0, kSampleColour),
+                  fmt::format("{} samples", plot.points.size())});
+  if (has_ellipse) {
+    for (std::size_t k = 0; k < kSigmaColours.size(); ++k) {
+      rows.push_back({fmt::format("<path d=\"M{{l}},{{v}}h24\" stroke=\"{}\" stroke-width=\"{}\"/>", kSigmaColours[k],
+                                  kLineWidth),
+                      fmt::format("{} \xCF\x83 ellipse", k + 1)});
+    }
+    rows.push_back({"<path d=\"M{l4},{vt}L{r4},{vb}M{l4},{vb}L{r4},{vt}\" stroke=\"#000000\" stroke-width=\"2\"/>",
+                    "centre"});
+  }
+  rows.push_back({"<path d=\"{diamond}\" fill=\"#000000\"/>", plot.origin_name});
+  for (const PlotZone& z : plot.zones) {
+    rows.push_back({fmt::format("<path d=\"M{{l}},{{v}}h24\" stroke=\"{}\" stroke-width=\"1.5\" stroke-dasharray=\"6 3\"/>",
+                                kZoneColour),
+                    shorten(z.name, kLegendMaxChars)});
+  }
+  std::size_t widest = 0;
+  for (const Row& r : rows) widest = std::max(widest, char_count(r.label));
+  const double w = 8.0 + 24.0 + 6.0 + kCharWidth * static_cast<double>(widest) + 8.0;
+  const double h = 6.0 + kLegendRow * static_cast<double>(rows.size()) + 4.0;
+  const std::pair<double, double> corner = legend_corner(f, w, h, placed);
+  const double lx = corner.first, ly = corner.second;
+  out += "<g class=\"legend\">\n";
+  put(out,
+      "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#ffffff\" fill-opacity=\"0.85\" "
+      "stroke=\"#999999\" stroke-width=\"1\"/>\n",
+      px(lx), px(ly), px(w), px(h));
+  double y = ly + 6.0 + 0.5 * kLegendRow;
+  for (const Row& r : rows) {
+    const double u = lx + 20.0;
+    out += fmt::format(fmt::runtime(r.swatch), fmt::arg("u", px(u)), fmt::arg("v", px(y)), fmt::arg("l", px(lx + 8.0)),
+                       fmt::arg("l4", px(u - 4.0)), fmt::arg("r4", px(u + 4.0)), fmt::arg("vt", px(y - 4.0)),
+                       fmt::arg("vb", px(y + 4.0)), fmt::arg("diamond", diamond(u, y)));
+    put(out, "\n<text class=\"legend-label\" x=\"{}\" y=\"{}\">", px(lx + 38.0), px(y + 4.0));
+    xml(out, r.label);
+    out += "</text>\n";
+    y += kLegendRow;
+  }
+  out += "</g>\n</svg>\n";
   return out;
 }
 

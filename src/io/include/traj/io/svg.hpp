@@ -12,8 +12,10 @@
 
 #include "traj/io/columns.hpp"
 #include "traj/io/csv.hpp"
+#include "traj/io/samples.hpp"
 #include "traj/io/scenario.hpp"
 #include "traj/result.hpp"
+#include "traj/stats.hpp"
 
 namespace traj::io {
 
@@ -87,6 +89,40 @@ PlotSeries trajectory_series(const Scenario& s, const Summary& sum, const std::v
 // that is not a number.
 std::vector<PlotSeries> csv_series(const CsvTable& t, std::string_view x, std::string_view y,
                                    std::string_view fallback_name);
+
+// A Monte Carlo picture (traj plot --montecarlo): the samples' points on one plane (the
+// ground's landing points, or the hits on the target plane), the 1-, 2- and 3-sigma ellipses
+// of a bivariate normal with their covariance (`ellipse`, traj/stats.hpp) and its centre, the
+// origin (the pad, or the point of aim) and the zones. Everything in the axes' units.
+struct PlotZone {
+  std::string name;
+  std::vector<PlotPoint> outline;  // a closed polygon
+};
+struct ScatterPlot {
+  std::string x_label, y_label;  // with their unit
+  std::vector<PlotPoint> points;
+  Ellipse ellipse;          // of the points; drawn when its axes are finite
+  std::string origin_name;  // "pad", "point of aim"
+  std::vector<PlotZone> zones;
+};
+// The SVG document: the points in <g class="samples">, each ellipse a
+// <path class="ellipse" data-sigma="K" data-major="A" data-minor="B"> (A, B: its semi-axes, K
+// times the 1-sigma ones, in the axes' unit), the centre <path class="centre">, the origin
+// <path class="origin"> at (0, 0), each zone a <path class="zone">; same scale on both axes.
+std::string write_scatter_svg(const ScatterPlot& plot, const PlotOptions& opt);
+
+// The picture of a Monte Carlo run's records (as montecarlo --samples-out writes them, in the
+// units `u`): the hits on the target plane (windage, drop; in or cm) when the records have a
+// target plane, else the landing points (impact_x downrange, impact_z lateral; m or ft), over
+// the point of aim or the pad; the ellipse of the same points montecarlo's statistics take
+// (their `target_dispersion` or `dispersion`), and the zones of that plane. Throws InputError
+// naming `where` when no record has a point on it, or for a zone of the other plane.
+ScatterPlot samples_scatter(const std::vector<SampleRecord>& records, UnitSystem u, const std::vector<HitZone>& zones,
+                            const std::string& where);
+
+// A --hit zone's outline in its plane's coordinates: (windage, drop) on the target plane,
+// (x, z) on the ground; a circle as a 96-gon.
+PlotZone zone_outline(const HitZone& zone);
 
 // Text for XML content or attributes: & < > " ' escaped, control characters
 // and bytes that are not UTF-8 replaced by U+FFFD.
