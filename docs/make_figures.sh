@@ -16,4 +16,12 @@ traj=${1:-build/traj}
 # The book's Figure 6-13: the Magnus sample, the same throw with bottom spin, none and topspin (no drag).
 "$traj" plot scenarios/magnus_sample.json \
   --title "Figure 6-13: Magnus effect, +600 rpm (bottom spin), 0, -600 rpm (topspin)" -o docs/fig6-13.svg
-echo "wrote docs/fig6-10.svg docs/fig6-11.svg docs/fig6-13.svg docs/drift-top.svg"
+# A rocket's landing ellipse (docs/many-runs.md): 1000 landings in a 2-8 m/s wind, and the field.
+samples=$(mktemp)
+trap 'rm -f "$samples"' EXIT
+"$traj" montecarlo scenarios/model_rocket_parachute.json --samples 1000 --seed 1 -j2 \
+  --vary-uniform wind.speed=2,8 --vary-normal wind.from=180,15 --vary-normal rocket.thrust_scale=1,0.05 \
+  --samples-out "$samples" > /dev/null
+"$traj" plot --montecarlo "$samples" --hit "ground.circle=500 m" --hit "ground.polygon=0,-150;700,-150;700,150;0,150" \
+  --title "A model rocket's landing ellipse: 1000 landings, wind 2-8 m/s from 180 +- 15 deg" -o docs/landing-ellipse.svg
+echo "wrote docs/fig6-10.svg docs/fig6-11.svg docs/fig6-13.svg docs/drift-top.svg docs/landing-ellipse.svg"

@@ -94,6 +94,10 @@ if(Python3_FOUND)
   add_test(NAME plot.render_chromium COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plot/check_render.py
                                              $<TARGET_FILE:traj> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plot_render)
   set_tests_properties(plot.render_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  # plot --montecarlo: the ellipses' axes are montecarlo's statistics, drawn to scale; bad input.
+  add_test(NAME plot.montecarlo COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plot/check_montecarlo.py
+                                        $<TARGET_FILE:traj> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plot_montecarlo)
+  set_tests_properties(plot.montecarlo PROPERTIES TIMEOUT 120)
 else()
   message(STATUS "python3 not found: the Chromium render test plot.render_chromium is not registered")
 endif()

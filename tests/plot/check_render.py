@@ -5,7 +5,7 @@ usage: check_render.py TRAJ SOURCE_DIR WORK_DIR
 
 The pictures are stacked on one page and shot in one Chromium launch. For
 each picture: it is not blank, every
-series colour is drawn (curve and markers), and every pixel of a series
+series colour is drawn (curve and markers; a --montecarlo picture's ellipses), and every pixel of a series
 colour lies inside the plot frame (<rect class="plot-area">) that the SVG
 declares. Exits 77 (ctest SKIP) when Chromium is absent.
 """
@@ -102,7 +102,7 @@ def svg_layout(path):
     width, height = int(root.get("width")), int(root.get("height"))
     frame = next(e for e in root.iter(SVG_NS + "rect") if e.get("class") == "plot-area")
     rect = tuple(float(frame.get(k)) for k in ("x", "y", "width", "height"))
-    colours = [e.get("stroke") for e in root.iter(SVG_NS + "path") if e.get("class") == "trajectory"]
+    colours = [e.get("stroke") for e in root.iter(SVG_NS + "path") if e.get("class") in ("trajectory", "ellipse")]
     return width, height, rect, colours
 
 
@@ -151,7 +151,7 @@ def check_picture(svg, pixels, top):
                         outside[k] += 1
                         first_outside[k] = first_outside[k] or (x, y)
     if not colours:
-        failures.append("no <path class=\"trajectory\"> in the SVG")
+        failures.append("no <path class=\"trajectory\"> (or \"ellipse\") in the SVG")
     for k, c in enumerate(colours):
         if found[k] < MIN_SERIES_PIXELS:
             failures.append(f"series {k + 1} ({c}): only {found[k]} pixels of its colour")
@@ -181,6 +181,15 @@ def main():
                 "--height", "480"],
     }
     failures, pictures = [], []
+    # plot --montecarlo: a rocket's landing ellipse over the pad, with a field drawn.
+    samples = os.path.join(work, "landing.jsonl")
+    r = subprocess.run([traj, "montecarlo", os.path.join(src, "scenarios/model_rocket_parachute.json"), "--samples",
+                        "300", "--seed", "1", "--vary-uniform", "wind.speed=2,8", "--vary-normal", "wind.from=180,15",
+                        "--samples-out", samples], capture_output=True, text=True)
+    if r.returncode != 0:
+        failures.append(f"montecarlo: traj exited {r.returncode}: {r.stderr.strip()}")
+    else:
+        cases["landing"] = ["plot", "--montecarlo", samples, "--hit", "ground.circle=500 m"]
     for name, args in cases.items():
         svg = os.path.join(work, f"render_{name}.svg")
         r = subprocess.run([traj, *args, "-o", svg], capture_output=True, text=True)
