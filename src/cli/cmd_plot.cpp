@@ -34,6 +34,7 @@ struct PlotOptions {
   std::vector<std::string> vary;  // a sweep: one curve per grid point of one scenario
   std::string montecarlo;          // plot this montecarlo --samples-out file instead of solving scenarios
   std::vector<std::string> hit;    // its --hit zones
+  std::string histogram;           // a histogram of this figure of its samples instead
   std::string output;
 };
 
@@ -147,6 +148,22 @@ int run_montecarlo(const PlotOptions& o) {
   }
   io::UnitSystem units = io::UnitSystem::si;
   const std::vector<io::SampleRecord> records = read_samples(o.montecarlo, units);
+  if (!o.histogram.empty()) {
+    if (!o.hit.empty()) throw io::InputError("--hit draws a zone on the ellipse picture, not on a --histogram");
+    const io::FigureValues f = io::figure_values(records, o.histogram, units);
+    if (f.values.empty()) {
+      throw io::InputError(fmt::format("{}: none of its {} sample records has a {}: nothing to plot",
+                                       io::clip(o.montecarlo), records.size(), o.histogram));
+    }
+    io::PlotOptions po;
+    po.x_label = fmt::format("{} ({})", o.histogram, f.unit);
+    po.y_label = "samples";
+    po.width = o.width;
+    po.height = o.height;
+    po.title = !o.title.empty() ? o.title : fmt::format("{}: {} of {} samples", o.histogram, f.values.size(), records.size());
+    write_output(o.output, io::write_histogram_svg(f.values, po));
+    return kOk;
+  }
   std::vector<io::HitZone> zones;
   for (const std::string& h : o.hit) zones.push_back(io::parse_hit_zone(h, units));
   const io::ScatterPlot plot = io::samples_scatter(records, units, zones, io::clip(o.montecarlo));
@@ -194,6 +211,7 @@ int run(const PlotOptions& o) {
   inputs.push_back(o.montecarlo);
   refuse_overwriting_inputs(o.output, inputs, "-o");
   if (!o.hit.empty() && o.montecarlo.empty()) throw io::InputError("--hit draws a zone of a --montecarlo picture");
+  if (!o.histogram.empty() && o.montecarlo.empty()) throw io::InputError("--histogram draws a figure of a --montecarlo file");
   if (!o.montecarlo.empty()) return run_montecarlo(o);
   if (!o.csv.empty()) return run_csv(o);
   const io::TrajectoryColumn& xc = column(!o.x_column.empty() ? o.x_column : "x");
@@ -263,6 +281,10 @@ Action setup_plot(Command& app) {
                   "ground.circle=R[@X,Z], ground.polygon=X,Z;X,Z;X,Z...); repeatable")
       ->type_name("ZONE")
       ->allow_extra_args(false);
+  sub->add_option("--histogram", opt->histogram,
+                  "With --montecarlo: a histogram of this figure of the samples instead (range, lateral, apex, "
+                  "time_of_flight, impact_speed, impact_x, impact_z, target_*)")
+      ->type_name("FIGURE");
   sub->add_option("--vary", opt->vary,
                   "Draw a sweep of one scenario: key.path=start:stop:step or key.path=a,b,c (repeat for a grid), "
                   "one curve per point")

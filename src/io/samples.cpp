@@ -481,6 +481,18 @@ constexpr Field<StatisticsRecord> kStatistics[] = {
      .list = write_hits},
 };
 
+// The unit the statistics print a figure of that kind in.
+std::string unit_of(FigureUnit k, UnitSystem u) {
+  switch (k) {
+    case FigureUnit::length: return std::string(unit_symbol(Dim::length, u));
+    case FigureUnit::time: return std::string(unit_symbol(Dim::time, u));
+    case FigureUnit::speed: return std::string(unit_symbol(Dim::speed, u));
+    case FigureUnit::small_length: return std::string(detail::small_length(u));
+    case FigureUnit::moa: return "MOA";
+  }
+  return {};
+}
+
 constexpr std::string_view kStopStats[] = {"mean", "stddev", "p05", "p50", "p95"};
 
 }  // namespace
@@ -522,26 +534,22 @@ StopRule parse_stop_rule(const std::string& text, UnitSystem u) {
   switch (kSpreadFigures[r.figure].unit) {
     case FigureUnit::length:
       r.halfwidth = from_si(parse_quantity(value, Dim::length, u, where), Dim::length, u);
-      r.unit = unit_symbol(Dim::length, u);
       break;
     case FigureUnit::time:
       r.halfwidth = parse_quantity(value, Dim::time, u, where);
-      r.unit = unit_symbol(Dim::time, u);
       break;
     case FigureUnit::speed:
       r.halfwidth = from_si(parse_quantity(value, Dim::speed, u, where), Dim::speed, u);
-      r.unit = unit_symbol(Dim::speed, u);
       break;
     case FigureUnit::small_length:  // in (English) or cm (SI): a bare number is in those
       r.halfwidth = q->unit.empty() ? q->number : detail::in_small(parse_quantity(value, Dim::length, u, where), u);
-      r.unit = u == UnitSystem::english ? "in" : "cm";
       break;
     case FigureUnit::moa:
       if (!q->unit.empty() && q->unit != "MOA" && q->unit != "moa") throw fail("the half-width is in MOA");
       r.halfwidth = q->number;
-      r.unit = "MOA";
       break;
   }
+  r.unit = unit_of(kSpreadFigures[r.figure].unit, u);
   return r;
 }
 
@@ -628,6 +636,30 @@ bool in_zone(const HitZone& zone, const SampleRecord& r) {
     if ((zi > z) != (zj > z) && x < xi + (z - zi) * (xj - xi) / (zj - zi)) inside = !inside;
   }
   return inside;
+}
+
+FigureValues figure_values(const std::vector<SampleRecord>& records, std::string_view name, UnitSystem u) {
+  const auto target = std::find_if(kTargetFigures.begin(), kTargetFigures.end(), [&](const Figure& f) { return f.name == name; });
+  const auto plain = std::find_if(kFigures.begin(), kFigures.end(), [&](const Figure& f) { return f.name == name; });
+  if (target == kTargetFigures.end() && plain == kFigures.end()) {
+    std::string names;
+    for (const Figure& f : kFigures) names += fmt::format("{}{}", names.empty() ? "" : ", ", f.name);
+    for (const Figure& f : kTargetFigures) names += fmt::format(", {}", f.name);
+    throw InputError(fmt::format("--histogram {}: unknown figure (one of {})", one_line(name), names));
+  }
+  const bool on_target = target != kTargetFigures.end();
+  const Figure& f = on_target ? *target : *plain;
+  FigureValues out;
+  // The spreads' units; impact_x and impact_z, the only figures that are no spread, are offsets (lengths).
+  const auto spread = std::find_if(std::begin(kSpreadFigures), std::end(kSpreadFigures),
+                                   [&](const StopFigure& s) { return s.name == name; });
+  out.unit = unit_of(spread != std::end(kSpreadFigures) ? spread->unit : FigureUnit::length, u);
+  // As SampleStatistics::add takes them: a target figure from the hits on the target plane, the others from the landings.
+  for (const SampleRecord& r : records) {
+    if (!r.status || *r.status != (on_target ? Status::target : Status::impact)) continue;
+    if (std::isfinite(r.*f.member)) out.values.push_back(r.*f.member);
+  }
+  return out;
 }
 
 SpreadAccumulator* SampleStatistics::spread(std::size_t figure) {

@@ -735,4 +735,43 @@ std::string write_scatter_svg(const ScatterPlot& plot, const PlotOptions& o) {
   return out;
 }
 
+std::string write_histogram_svg(const std::vector<double>& values, const PlotOptions& o) {
+  const PlotOptions opt = sized(o);
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  std::size_t n = 0;
+  for (double v : values) {
+    if (!std::isfinite(v) || std::abs(v) > kMaxMagnitude) continue;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+    ++n;
+  }
+  if (n == 0) lo = 0.0, hi = 1.0;
+  const int target = std::clamp(static_cast<int>(std::lround(std::sqrt(static_cast<double>(n)))), 5, 40);
+  const Ticks bins = nice_ticks(lo, hi, target);
+  const auto count = static_cast<std::size_t>(std::lround((bins.hi - bins.lo) / bins.step));
+  std::vector<std::size_t> counts(std::max<std::size_t>(count, 1), 0);
+  for (double v : values) {
+    if (!std::isfinite(v) || std::abs(v) > kMaxMagnitude) continue;
+    const auto b = static_cast<std::size_t>(std::max(0.0, std::floor((v - bins.lo) / bins.step)));
+    ++counts[std::min(b, counts.size() - 1)];
+  }
+  const std::size_t most = *std::max_element(counts.begin(), counts.end());
+  std::string out;
+  const Canvas canvas = begin_picture(out, opt, bins.lo, bins.lo + bins.step * static_cast<double>(counts.size()), 0.0,
+                                      static_cast<double>(std::max<std::size_t>(most, 1)));
+  const Scale &sx = canvas.sx, &sy = canvas.sy;
+  put(out,
+      "<path class=\"histogram\" data-count=\"{}\" data-bins=\"{}\" data-width=\"{}\" fill=\"{}\" stroke=\"{}\" "
+      "stroke-width=\"1\" fill-opacity=\"0.6\" d=\"",
+      n, counts.size(), bins.step, kSampleColour, kSampleColour);
+  for (std::size_t i = 0; i < counts.size(); ++i) {
+    if (counts[i] == 0) continue;
+    const double a = bins.lo + bins.step * static_cast<double>(i);
+    put(out, "M{},{}V{}H{}V{}Z", px(sx(a)), px(sy(0.0)), px(sy(static_cast<double>(counts[i]))), px(sx(a + bins.step)),
+        px(sy(0.0)));
+  }
+  out += "\"/>\n</svg>\n";
+  return out;
+}
+
 }  // namespace traj::io

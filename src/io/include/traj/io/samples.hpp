@@ -114,6 +114,17 @@ HitZone parse_hit_zone(const std::string& text, UnitSystem u);
 // sample that did not reach the zone's plane misses it.
 bool in_zone(const HitZone& zone, const SampleRecord& r);
 
+// A figure of the records by its name in them (range, lateral, apex, time_of_flight,
+// impact_speed, impact_x, impact_z, and the target_* ones): its values over the records the
+// statistics take it from (a target figure from the hits on the target plane, the others from
+// the landings), and the unit they are in ("m", "in", "MOA"). Throws InputError naming
+// --histogram for an unknown name.
+struct FigureValues {
+  std::string unit;
+  std::vector<double> values;
+};
+FigureValues figure_values(const std::vector<SampleRecord>& records, std::string_view name, UnitSystem u);
+
 // --sensitivity: one JSON line, the run's identity, then `sensitivity`, a list of
 // {output, input, rows, variance, first, first_lo, first_hi, total, total_lo, total_hi}: each
 // varied input's first-order and total Sobol' index for each figure of the samples (the Jansen

@@ -120,6 +120,11 @@ std::string write_scatter_svg(const ScatterPlot& plot, const PlotOptions& opt);
 ScatterPlot samples_scatter(const std::vector<SampleRecord>& records, UnitSystem u, const std::vector<HitZone>& zones,
                             const std::string& where);
 
+// A histogram of `values` (traj plot --histogram): bins of a 1-2-5 width over their range (about
+// the square root of their count, 5 to 40), one <path class="histogram" data-count="N"
+// data-bins="B" data-width="W"> of bars; the vertical axis counts the samples.
+std::string write_histogram_svg(const std::vector<double>& values, const PlotOptions& opt);
+
 // A --hit zone's outline in its plane's coordinates: (windage, drop) on the target plane,
 // (x, z) on the ground; a circle as a 96-gon.
 PlotZone zone_outline(const HitZone& zone);
