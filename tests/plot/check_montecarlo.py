@@ -8,7 +8,8 @@ ellipse's semi-axes the SVG declares (data-major, data-minor) equal the
 statistics' `dispersion` (or `target_dispersion`) major and minor as the
 statistics print them (--precision 6), the k-sigma ellipses are k times those,
 and each ellipse's path, measured in pixels against the axis ticks, has those
-semi-axes and the statistics' centre. Bad input is one line and its exit code.
+semi-axes and the statistics' centre. A --histogram's bars count the statistics'
+values. Bad input is one line and its exit code.
 """
 import json
 import math
@@ -109,6 +110,17 @@ def main():
     check(r.returncode == 0, f"rocket montecarlo exits 0 ({r.stderr.strip()})")
     check_picture("rocket", traj, rocket, json.loads(r.stdout), "dispersion", ("mean_x", "mean_z"),
                   ["--hit", "ground.circle=500 m", "--hit", "ground.polygon=0,-150;700,-150;700,150;0,150"])
+    stats = json.loads(r.stdout)
+    r = run(traj, ["plot", "--montecarlo", rocket, "--histogram", "apex", "-o", rocket + ".hist.svg"])
+    check(r.returncode == 0, f"histogram: plot exits 0 ({r.stderr.strip()})")
+    if r.returncode == 0:
+        root = ET.parse(rocket + ".hist.svg").getroot()
+        h = next(e for e in root.iter(SVG_NS + "path") if e.get("class") == "histogram")
+        check(int(h.get("data-count")) == stats["apex"]["count"],
+              f"histogram: {h.get('data-count')} values, the statistics' apex count {stats['apex']['count']}")
+        sy, y0 = axis_scale(root, "y")
+        heights = [round((y0 - float(v)) / -sy) for v in re.findall(r"V(-?[\d.]+)H", h.get("d"))]
+        check(sum(heights) == stats["apex"]["count"], f"histogram: the bars' heights sum to {sum(heights)}")
     rifle = os.path.join(work, "plate.jsonl")
     r = run(traj, ["montecarlo", os.path.join(src, "scenarios/rifle_308_g1.json"), "--samples", "400", "--seed", "1",
                    "-j2", "--precision", str(PRECISION), "--set", "target.distance=800 yd", "--set",
@@ -124,6 +136,8 @@ def main():
     bad("a zone of the other plane", traj, ["plot", "--montecarlo", rifle, "--hit", "ground.circle=5"], 2,
         "--hit ground.circle=5: a zone on the ground")
     bad("--hit without --montecarlo", traj, ["plot", scenario, "--hit", "ground.circle=5"], 2, "--hit")
+    bad("unknown figure", traj, ["plot", "--montecarlo", rocket, "--histogram", "bogus"], 2,
+        "--histogram bogus: unknown figure")
     stopped = os.path.join(work, "stopped.jsonl")
     r = run(traj, ["montecarlo", os.path.join(src, "scenarios/model_rocket_parachute.json"), "--samples", "20",
                    "--set", "solver.max_time=2", "--vary-normal", "rocket.thrust_scale=1,0.05",

@@ -102,7 +102,7 @@ def svg_layout(path):
     width, height = int(root.get("width")), int(root.get("height"))
     frame = next(e for e in root.iter(SVG_NS + "rect") if e.get("class") == "plot-area")
     rect = tuple(float(frame.get(k)) for k in ("x", "y", "width", "height"))
-    colours = [e.get("stroke") for e in root.iter(SVG_NS + "path") if e.get("class") in ("trajectory", "ellipse")]
+    colours = [e.get("stroke") for e in root.iter(SVG_NS + "path") if e.get("class") in ("trajectory", "ellipse", "histogram")]
     return width, height, rect, colours
 
 
@@ -190,6 +190,7 @@ def main():
         failures.append(f"montecarlo: traj exited {r.returncode}: {r.stderr.strip()}")
     else:
         cases["landing"] = ["plot", "--montecarlo", samples, "--hit", "ground.circle=500 m"]
+        cases["histogram"] = ["plot", "--montecarlo", samples, "--histogram", "apex"]
     for name, args in cases.items():
         svg = os.path.join(work, f"render_{name}.svg")
         r = subprocess.run([traj, *args, "-o", svg], capture_output=True, text=True)
