@@ -164,11 +164,7 @@ class EventFinder {
     const StateVec& f1 = cut ? cut_f_ : f1_full;
     out.x1 = &x1;
     out.f1 = &f1;
-    if (split <= t1) {
-      occur(split_, Occurrence{split, split == t1_full ? x1_full : dense().at(split)});
-    } else {
-      split = kNever;
-    }
+    if (!(split <= t1)) split = kNever;
     split_t_ = split;
     // 3. The terminal planes: the earliest crossing of each part (ties: the order of registration).
     double t_hit = 0.0;
@@ -217,6 +213,9 @@ class EventFinder {
         out.x_end = x_last;
       }
     }
+    // The splitting event occurs only up to the step's end as it turned out: a
+    // terminal plane crossed before it (a plate hit on the way up) ends the run first.
+    if (split <= t_end) occur(split_, Occurrence{split, split == t1_full ? x1_full : dense().at(split)});
     if (hit != kNone) {
       const EventDef& e = defs_[hit];
       StateVec xh = t_hit == t1 ? x1 : dense().at(t_hit);

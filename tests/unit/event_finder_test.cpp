@@ -137,6 +137,23 @@ TEST(EventFinderTest, DirectionFiltersTheCrossings) {
   EXPECT_NEAR(times[1], falling_root(2.0), kTimeTol);
 }
 
+TEST(EventFinderTest, ATerminalPlaneBeforeTheApexEndsTheRunWithoutIt) {
+  // A plate crossed on the way up, in the step that also holds the apex (found by
+  // fuzz_pipeline: a rifle zeroed far beyond its target kept an apex after its end).
+  const Problem p = vacuum_up();
+  FlightRun run(p);
+  EventDef apex_listed = apex();
+  apex_listed.record = [](Summary& s, const Occurrence& o) { s.apex = EventPoint{o.t, o.x}; };  // as flight_events
+  const double h_apex = kVy * kVy / (2 * kG), level_y = h_apex - 1e-6;  // crossed just before the apex
+  EventDef plate = level("plate", level_y, Crossing::rising);
+  plate.terminal = Status::target;
+  TestObserver obs({apex_listed, plate}, run.f);
+  drive<Dop853>(p, run.f, run.mode, obs);
+  EXPECT_EQ(obs.summary().status, Status::target);
+  EXPECT_NEAR(obs.summary().final_state.t, rising_root(level_y), 1e-6);  // a root near the apex is flat in t
+  EXPECT_FALSE(obs.summary().apex.has_value()) << obs.summary().apex->t;  // the run ended before it
+}
+
 TEST(EventFinderTest, ATerminalEventEndsTheRunWithItsStatus) {
   const Problem p = vacuum_up();
   FlightRun run(p);
