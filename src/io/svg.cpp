@@ -301,6 +301,17 @@ std::pair<double, double> legend_corner(const PlotFrame& f, double w, double h, 
   }
   return {corners[best][0], corners[best][1]};
 }
+// Opens a w x h legend at legend_corner(): its group and its box; returns the corner (px).
+std::pair<double, double> open_legend(std::string& out, const PlotFrame& f, double w, double h,
+                                      const std::vector<PlotPoint>& placed) {
+  const std::pair<double, double> corner = legend_corner(f, w, h, placed);
+  out += "<g class=\"legend\">\n";
+  put(out,
+      "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#ffffff\" fill-opacity=\"0.85\" "
+      "stroke=\"#999999\" stroke-width=\"1\"/>\n",
+      px(corner.first), px(corner.second), px(w), px(h));
+  return corner;
+}
 }  // namespace
 
 std::string write_svg(const std::vector<PlotSeries>& series, const PlotOptions& o) {
@@ -413,13 +424,7 @@ std::string write_svg(const std::vector<PlotSeries>& series, const PlotOptions& 
       if (s.impact) count(*s.impact);
       for (const PlotEvent& e : s.events) count(e.at);
     }
-    const std::pair<double, double> corner = legend_corner(f, w, h, placed);
-    const double lx = corner.first, ly = corner.second;
-    out += "<g class=\"legend\">\n";
-    put(out,
-        "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#ffffff\" fill-opacity=\"0.85\" "
-        "stroke=\"#999999\" stroke-width=\"1\"/>\n",
-        px(lx), px(ly), px(w), px(h));
+    const auto [lx, ly] = open_legend(out, f, w, h, placed);
     double y = ly + 6.0 + 0.5 * kLegendRow;
     for (std::size_t i = 0; i < names.size(); ++i, y += kLegendRow) {
       if (i < shown) {
@@ -713,13 +718,7 @@ std::string write_scatter_svg(const ScatterPlot& plot, const PlotOptions& o) {
   for (const Row& r : rows) widest = std::max(widest, char_count(r.label));
   const double w = 8.0 + 24.0 + 6.0 + kCharWidth * static_cast<double>(widest) + 8.0;
   const double h = 6.0 + kLegendRow * static_cast<double>(rows.size()) + 4.0;
-  const std::pair<double, double> corner = legend_corner(f, w, h, placed);
-  const double lx = corner.first, ly = corner.second;
-  out += "<g class=\"legend\">\n";
-  put(out,
-      "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#ffffff\" fill-opacity=\"0.85\" "
-      "stroke=\"#999999\" stroke-width=\"1\"/>\n",
-      px(lx), px(ly), px(w), px(h));
+  const auto [lx, ly] = open_legend(out, f, w, h, placed);
   double y = ly + 6.0 + 0.5 * kLegendRow;
   for (const Row& r : rows) {
     const double u = lx + 20.0;
