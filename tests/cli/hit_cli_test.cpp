@@ -13,6 +13,7 @@
 
 #include "run_traj.hpp"
 #include "scratch_dir.hpp"
+#include "shards.hpp"
 
 namespace traj::test {
 namespace {
@@ -96,15 +97,8 @@ TEST(HitCliTest, ShardsMergeToTheSingleRunsFractions) {
                                         "--vary-normal", "launch.speed=50,0.5", "--hit", "ground.circle=3@221,0"};
   const RunResult single = run_traj(run);
   ASSERT_EQ(single.rc, 0);
-  std::vector<std::string> merge = {"montecarlo", "--hit", "ground.circle=3@221,0", "--merge"};
-  for (int k = 0; k < 2; ++k) {
-    const std::string out = scratch().file("shard" + std::to_string(k) + ".jsonl");
-    std::vector<std::string> a = run;
-    a.insert(a.end(), {"--shard", std::to_string(k) + "/2", "--samples-out", out});
-    ASSERT_EQ(run_traj(a).rc, 0);
-    merge.push_back(out);
-  }
-  const RunResult m = run_traj(merge);
+  const RunResult m =
+      run_shards_and_merge(run, {"montecarlo", "--hit", "ground.circle=3@221,0", "--merge"}, 2, scratch(), "shard");
   ASSERT_EQ(m.rc, 0) << m.err;
   EXPECT_EQ(json::parse(m.out)["hits"], json::parse(single.out)["hits"]);
 }

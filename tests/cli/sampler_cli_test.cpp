@@ -14,6 +14,7 @@
 
 #include "run_traj.hpp"
 #include "scratch_dir.hpp"
+#include "shards.hpp"
 
 namespace traj::test {
 namespace {
@@ -81,15 +82,7 @@ TEST(SamplerCliTest, ShardsMergeToTheSingleRun) {
   const RunResult single = run_traj(run);
   ASSERT_EQ(single.rc, 0);
   EXPECT_EQ(json::parse(single.out)["vary"], "lhs:launch.speed~normal(50 0.5)");
-  std::vector<std::string> merge = {"montecarlo", "--merge"};
-  for (int k = 0; k < 2; ++k) {
-    const std::string out = scratch().file("shard" + std::to_string(k) + ".jsonl");
-    std::vector<std::string> a = run;
-    a.insert(a.end(), {"--shard", std::to_string(k) + "/2", "--samples-out", out});
-    ASSERT_EQ(run_traj(a).rc, 0);
-    merge.push_back(out);
-  }
-  const RunResult m = run_traj(merge);
+  const RunResult m = run_shards_and_merge(run, {"montecarlo", "--merge"}, 2, scratch(), "lhs_shard");
   ASSERT_EQ(m.rc, 0) << m.err;
   EXPECT_EQ(json::parse(m.out)["range"], json::parse(single.out)["range"]);
 }
@@ -153,16 +146,7 @@ TEST(SamplerCliTest, SobolShardsMergeToTheSingleRun) {
   EXPECT_EQ(single.err, "traj: warning: --sampler sobol --samples 300: not a power of 2, so the points lose part of "
                         "their balance (the mean converges faster at 2^m samples, e.g. 512)\n");
   EXPECT_EQ(json::parse(single.out)["vary"], "sobol:launch.speed~normal(50 0.5);launch.angle~uniform(29 31)");
-  std::vector<std::string> merge = {"montecarlo", "--merge"};
-  for (int k = 0; k < 3; ++k) {
-    const std::string out =
-        (std::filesystem::temp_directory_path() / ("traj_sampler_sobol" + std::to_string(k) + ".jsonl")).string();
-    std::vector<std::string> a = run;
-    a.insert(a.end(), {"--shard", std::to_string(k) + "/3", "--samples-out", out});
-    ASSERT_EQ(run_traj(a).rc, 0);
-    merge.push_back(out);
-  }
-  const RunResult m = run_traj(merge);
+  const RunResult m = run_shards_and_merge(run, {"montecarlo", "--merge"}, 3, scratch(), "sobol_shard");
   ASSERT_EQ(m.rc, 0) << m.err;
   EXPECT_EQ(json::parse(m.out)["range"], json::parse(single.out)["range"]);
 }
