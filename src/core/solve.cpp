@@ -41,12 +41,13 @@ void flag_overflow(Summary& s) {
                       std::isfinite(s.max_speed) && std::isfinite(s.max_acceleration) &&
                       std::isfinite(s.stability_factor.value_or(0.0)) && std::isfinite(s.spin_drift.value_or(0.0));
   if (finite) return;
-  s.status = Status::non_finite;  // no impact to report: only status impact has one
+  s.status = Status::non_finite;  // no impact or target point to report: only status impact and target have one
   s.impact.reset();
+  s.target.reset();
   s.time_of_flight.reset();
   s.range.reset();
   s.spin_drift.reset();
-  std::erase_if(s.events, [](const FlightEvent& e) { return e.name == "impact"; });  // no impact either
+  std::erase_if(s.events, [](const FlightEvent& e) { return e.name == "impact" || e.name == "target"; });
 }
 
 // A spent stage flies on from its separation state as a body of its own: the

@@ -71,6 +71,19 @@ TEST(FlightWarningsTest, ATargetPlateBeyondTheDefaultMaxTimeIsIncomplete) {
       << line;
 }
 
+// Found by fuzz_pipeline: a speed whose figures overflow is non_finite, and then
+// has no target point either (only status target has one).
+TEST(FlightWarningsTest, AnOverflowingShotAtAPlateIsNonFiniteWithoutATargetPoint) {
+  const RunResult r = run_traj(
+      {"summary", "-"},
+      R"({"units":"english","body":{"mass":"168 gr","diameter":"0.308 in"},"drag":{"model":"G1","bc":0.462},)"
+      R"("launch":{"speed":2.65e93,"sight_height":"1.5 in","zero":"2018 yd"},"target":{"distance":"1998 yd"}})");
+  EXPECT_EQ(r.rc, 5) << r.err;
+  EXPECT_NE(r.out.find(R"("status":"non_finite")"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(R"("target":null)"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("inf"), std::string::npos) << r.out;
+}
+
 struct Implausible {
   const char* name;
   std::string json;
